@@ -1,0 +1,82 @@
+cmake_minimum_required(VERSION 3.25)
+project(elfric VERSION 0.1.0 LANGUAGES CXX
+        DESCRIPTION "Elastic friction laws in closed form: normal laws, tangential laws with memory")
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(ELFRIC_BUILD_TESTS "Build the test suite" ON)
+option(ELFRIC_BUILD_CLI "Build the elfric command-line tool" ON)
+option(ELFRIC_BUILD_BENCH "Build elfric-bench (needs Google Benchmark)" OFF)
+option(ELFRIC_SANITIZE "Build with -fsanitize=address,undefined" OFF)
+option(ELFRIC_CHECKED "Check engine invariants at every step (debug aid)" OFF)
+
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+
+find_package(GSL REQUIRED)
+find_package(Boost 1.74 REQUIRED)
+find_package(fmt REQUIRED)
+
+set(ELFRIC_WARNINGS -Wall -Wextra -Wpedantic)
+if(ELFRIC_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# Sources include each other as <elfric/laws/...>: the build tree sees the
+# source root under that name, and the install puts headers in include/elfric.
+file(MAKE_DIRECTORY ${PROJECT_BINARY_DIR}/include)
+file(CREATE_LINK ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/include/elfric SYMBOLIC)
+
+file(GLOB_RECURSE ELFRIC_HEADERS CONFIGURE_DEPENDS
+     RELATIVE ${PROJECT_SOURCE_DIR}
+     laws/*.hpp history/*.hpp models/*.hpp tables/*.hpp)
+list(APPEND ELFRIC_HEADERS elfric.hpp)
+
+add_library(elfric
+  models/material.cpp
+  models/law_registry.cpp
+  models/parse.cpp
+  models/sphere_scene.cpp)
+add_library(elfric::elfric ALIAS elfric)
+target_sources(elfric PUBLIC FILE_SET HEADERS BASE_DIRS ${PROJECT_SOURCE_DIR} FILES ${ELFRIC_HEADERS})
+target_include_directories(elfric PUBLIC
+  $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_compile_features(elfric PUBLIC cxx_std_20)
+target_link_libraries(elfric PUBLIC Boost::headers GSL::gsl fmt::fmt)
+target_compile_options(elfric PRIVATE ${ELFRIC_WARNINGS})
+if(ELFRIC_CHECKED)
+  target_compile_definitions(elfric PUBLIC ELFRIC_CHECKED=1)
+endif()
+set_target_properties(elfric PROPERTIES EXPORT_NAME elfric POSITION_INDEPENDENT_CODE ON)
+
+if(ELFRIC_BUILD_CLI)
+  add_subdirectory(cli)
+endif()
+
+install(TARGETS elfric EXPORT elfricTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        FILE_SET HEADERS DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/elfric)
+install(EXPORT elfricTargets NAMESPACE elfric:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/elfric)
+configure_package_config_file(cmake/elfricConfig.cmake.in
+  ${PROJECT_BINARY_DIR}/elfricConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/elfric)
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/elfricConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/elfricConfig.cmake ${PROJECT_BINARY_DIR}/elfricConfigVersion.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/elfric)
+
+if(ELFRIC_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(ELFRIC_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,6 @@
+find_package(CLI11 REQUIRED)
+add_executable(elfric_cli main.cpp common.cpp cmd_normal.cpp cmd_scene.cpp)
+set_target_properties(elfric_cli PROPERTIES OUTPUT_NAME elfric)
+target_link_libraries(elfric_cli PRIVATE elfric::elfric CLI11::CLI11)
+target_compile_options(elfric_cli PRIVATE ${ELFRIC_WARNINGS})
+install(TARGETS elfric_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -1,0 +1,54 @@
+// elfric scene (and elfric with no arguments): two equal steel spheres, normal law and Cattaneo–Mindlin loading.
+#include <memory>
+
+#include <fmt/format.h>
+
+#include <elfric/models/sphere_scene.hpp>
+
+#include "common.hpp"
+
+namespace elfric::cli {
+
+namespace {
+std::string run_scene(const sphere_scene& scene) {
+  const sphere_scene_report r = scene.run();
+  std::string out;
+  out += fmt::format("# elfric default scene: two equal spheres, R = {} m, E = {} Pa, nu = {}, f = {}\n",
+                     scene.radius, scene.youngs_modulus, scene.poisson_ratio, scene.friction);
+  out += fmt::format("# E* = {:.6g} Pa, G* = {:.6g} Pa, kappa = E*/(4G*) = {:.6g}\n", r.effective_modulus,
+                     r.effective_shear_modulus, r.kappa);
+  out += "\n# normal law (Hertz)\nzeta [m],Fz [N],a [m],stiffness [N/m]\n";
+  for (const auto& row : r.normal)
+    out += fmt::format("{:.6e},{:.6e},{:.6e},{:.6e}\n", row.zeta, row.force, row.contact_radius, row.stiffness);
+  out += fmt::format(
+      "\n# Cattaneo-Mindlin loading at constant zeta = {:.6e} m (Fz = {:.6e} N): "
+      "Fx = f[Fz(zeta) - Fz(zeta*)], zeta* = zeta - xi/(f kappa)\n",
+      r.loading_zeta, r.loading_normal_force);
+  out += "xi [m],Fx [N],Fx/(f Fz),c/a\n";
+  for (const auto& row : r.loading)
+    out += fmt::format("{:.6e},{:.6e},{:.6f},{:.6f}\n", row.xi, row.tangential_force, row.force_ratio,
+                       row.stick_ratio);
+  return out;
+}
+}  // namespace
+
+command default_scene() {
+  return [] { return run_guarded([] { return run_scene(sphere_scene{}); }); };
+}
+
+void add_scene_command(CLI::App& root, command& selected) {
+  auto scene = std::make_shared<sphere_scene>();
+  CLI::App* sub = root.add_subcommand(
+      "scene", std::string("The default scene (also run by 'elfric' alone): two equal elastic spheres.\n") +
+                   units_note + " Defaults are SI.");
+  sub->add_option("--radius", scene->radius, "sphere radius R (each sphere)")->capture_default_str();
+  sub->add_option("--youngs-modulus", scene->youngs_modulus, "E")->capture_default_str();
+  sub->add_option("--poisson", scene->poisson_ratio, "nu")->capture_default_str();
+  sub->add_option("--friction", scene->friction, "Coulomb coefficient f")->capture_default_str();
+  sub->add_option("--zeta", scene->approach, "approach for the tangential loading")->capture_default_str();
+  sub->callback([scene, &selected] {
+    selected = [scene] { return run_guarded([&] { return run_scene(*scene); }); };
+  });
+}
+
+}  // namespace elfric::cli

@@ -1,0 +1,46 @@
+// Pieces every elfric subcommand shares: bodies → contact pair, law construction, help text, output.
+#pragma once
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+#include <elfric/models/law_registry.hpp>
+#include <elfric/models/material.hpp>
+
+namespace elfric::cli {
+
+inline constexpr const char* units_note =
+    "Units are the caller's: any consistent set (e.g. N, m, Pa or N, mm, MPa).";
+
+/// "--law NAME --param k=v,... --body ... [--body ...]" as given on the command line.
+struct law_options {
+  std::string law;
+  std::string params;
+  std::vector<std::string> bodies;
+};
+
+void add_law_options(CLI::App& app, law_options& opts);
+/// The text of `elfric --help` listing every law and its parameters.
+std::string law_list_help();
+
+/// One --body: two equal bodies; two: a dissimilar pair; "rigid" as the second body.
+std::optional<contact_pair> make_pair(const std::vector<std::string>& bodies);
+any_law make_law(const law_options& opts, const std::optional<contact_pair>& pair);
+
+/// Runs a subcommand body: input errors print one line to stderr and give exit status 2;
+/// stdout receives `out` only when the whole body succeeded.
+int run_guarded(const std::function<std::string()>& body);
+
+}  // namespace elfric::cli
+
+namespace elfric::cli {
+/// A parsed subcommand ready to run; returns the exit status.
+using command = std::function<int()>;
+void add_normal_command(CLI::App& root, command& selected);
+void add_scene_command(CLI::App& root, command& selected);
+/// The main job: the default scene with its default parameters.
+command default_scene();
+}  // namespace elfric::cli

@@ -1,0 +1,74 @@
+// Quantities every NormalLaw can give: the law's own closed form when it has one, else a generic fallback.
+#pragma once
+#include <cmath>
+#include <cstdint>
+#include <limits>
+
+#include <boost/math/quadrature/gauss.hpp>
+#include <boost/math/quadrature/gauss_kronrod.hpp>
+#include <boost/math/tools/roots.hpp>
+
+#include <elfric/laws/normal_law.hpp>
+
+namespace elfric {
+
+/// The inverse λ(F_z): the law's closed form, else a bracketed TOMS 748 solve on force().
+template <NormalLaw L>
+double approach(const L& law, double force) noexcept {
+  if constexpr (requires { { law.approach(force) } noexcept; }) {
+    return law.approach(force);
+  } else {
+    if (!(force > 0)) return std::isnan(force) ? force : 0.0;
+    if (std::isinf(force)) return force;
+    double hi = 1.0;
+    while (law.force(hi) < force && hi < 1e300) hi *= 16;
+    double lo = hi / 16;
+    while (lo > 1e-300 && law.force(lo) > force) lo /= 16;
+    std::uintmax_t iters = 200;
+    auto [a, b] = boost::math::tools::toms748_solve(
+        [&](double z) { return law.force(z) - force; }, lo, hi,
+        boost::math::tools::eps_tolerance<double>(52), iters);
+    return 0.5 * (a + b);
+  }
+}
+
+/// F_z(λ1) − F_z(λ2) without cancellation: the law's closed form, else the stiffness
+/// integrated by 10-point Gauss–Legendre over [λ2, λ1] when the levels are close.
+template <NormalLaw L>
+double force_difference(const L& law, double lambda1, double lambda2) noexcept {
+  if constexpr (requires { { law.force_difference(lambda1, lambda2) } noexcept; }) {
+    return law.force_difference(lambda1, lambda2);
+  } else {
+    if (!(lambda2 > 0)) return law.force(lambda1);
+    if (!(lambda1 > 0)) return -law.force(lambda2);
+    const double d = lambda1 - lambda2;
+    if (std::abs(d) > 0.25 * std::max(lambda1, lambda2))
+      return law.force(lambda1) - law.force(lambda2);
+    return boost::math::quadrature::gauss<double, 10>::integrate(
+        [&](double z) { return law.stiffness(z); }, lambda2, lambda1);
+  }
+}
+
+/// ∫_0^λ F_z: the law's closed form, else adaptive Gauss–Kronrod.
+template <NormalLaw L>
+double force_integral(const L& law, double lambda) noexcept {
+  if constexpr (requires { { law.force_integral(lambda) } noexcept; }) {
+    return law.force_integral(lambda);
+  } else {
+    if (!(lambda > 0)) return 0.0;
+    return boost::math::quadrature::gauss_kronrod<double, 31>::integrate(
+        [&](double z) { return law.force(z); }, 0.0, lambda, 15, 1e-15);
+  }
+}
+
+/// p(x;λ1) − p(x;λ2): the law's closed form, else the plain difference.
+template <NormalLaw L>
+double pressure_difference(const L& law, double x, double lambda1, double lambda2) noexcept {
+  if constexpr (requires { { law.pressure_difference(x, lambda1, lambda2) } noexcept; }) {
+    return law.pressure_difference(x, lambda1, lambda2);
+  } else {
+    return law.pressure(x, lambda1) - law.pressure(x, lambda2);
+  }
+}
+
+}  // namespace elfric
