@@ -1,0 +1,38 @@
+// The per-contact state of the tangential law: where the contact is, what it remembers, what merging has cost.
+#pragma once
+#include <cstddef>
+
+#include <elfric/history/band_stack.hpp>
+
+namespace elfric {
+
+/// What a step did.
+enum class step_regime {
+  stuck,         ///< no point slipped (the paper's "no overlap" of a new increment)
+  partial_slip,  ///< a slip front moved into the memory
+  gross_slip,    ///< the whole contact slid (displacement control only)
+  separated,     ///< λ <= 0: no contact, memory cleared
+};
+
+struct step_result {
+  step_regime regime;
+  double sliding;  ///< rigid sliding of the whole contact in this step (ξ units), gross slip only
+};
+
+/// Caller-owned state of one contact. Storage is fixed_bands<N> (trivially copyable) or
+/// dynamic_bands (exact for any path length). A new state is virgin: λ = 0, ξ = 0, no memory.
+template <class Storage>
+struct contact_state {
+  double lambda = 0;           ///< the law's load parameter: ζ, or the half-width for 2D laws
+  double xi = 0;               ///< rigid tangential displacement (laws with a finite approach)
+  double tangential_force = 0; ///< F_x (per unit length for 2D laws), cached after each step
+  double error_bound = 0;      ///< rigorous bound on |F_x − F_x,exact| from merging, now and later
+  double dissipation = 0;      ///< cumulative frictional dissipation (when tracked)
+  Storage bands{};
+};
+
+template <std::size_t N = 16>
+using fixed_state = contact_state<fixed_bands<N>>;
+using dynamic_state = contact_state<dynamic_bands>;
+
+}  // namespace elfric

@@ -1,0 +1,515 @@
+// The history engine: any NormalLaw becomes a tangential law with memory (Jäger's reduced friction model; theory.md).
+//
+// The state is a stack of bands of constant traction weight w(λ), |w| <= f; then
+//   F_x = Σ w_j [F(λ_{j+1}) − F(λ_j)],   q(x) = Σ w_j [p(x;λ_{j+1}) − p(x;λ_j)],
+//   ξ − ξ_slid = κ Σ w_j (λ_{j+1} − λ_j).
+// A step is a straight segment in (λ, ξ); its end state is exact with no sub-stepping:
+// material touching during the step gets w = clamp(Δξ/(κΔλ), ±f); when λ falls the bands
+// above are cut and what they carried joins Δξ; the rest of Δξ overwrites the top of the
+// stack with w = ±f down to the level where it is taken up (the paper's no / partial /
+// complete overlap). Each step pops some bands, rewrites one and pushes at most two:
+// amortised O(1) law evaluations, no allocation with fixed storage, no virtual calls.
+#pragma once
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <limits>
+#include <utility>
+
+#include <boost/math/tools/roots.hpp>
+#include <fmt/format.h>
+
+#include <elfric/history/contact_state.hpp>
+#include <elfric/laws/errors.hpp>
+#include <elfric/laws/law_access.hpp>
+#include <elfric/laws/normal_law.hpp>
+
+namespace elfric {
+
+/// Where the contact slips now: the stick zone is the contact area at stick_level.
+struct slip_zone {
+  double stick_level;     ///< λ* (ζ* for 3D laws); equals λ when fully stuck, 0 in gross slip
+  double stick_radius;    ///< c = a(λ*)
+  double contact_radius;  ///< a = a(λ)
+  int direction;          ///< sign of the slip traction in the slip zone (0 when fully stuck)
+};
+
+/// One-sided tangent stiffnesses for implicit codes.
+struct tangent_stiffness {
+  double dfx_dxi_forward;   ///< ∂F_x/∂ξ for increasing ξ
+  double dfx_dxi_backward;  ///< ∂F_x/∂ξ for decreasing ξ
+  double dfx_dzeta_loading;    ///< ∂F_x/∂ζ at fixed ξ for increasing ζ
+  double dfx_dzeta_unloading;  ///< ∂F_x/∂ζ at fixed ξ for decreasing ζ
+};
+
+struct history_options {
+  double merge_tolerance = 0;    ///< δ: merge bands whose weights differ by <= δ·f (0: never)
+  bool track_dissipation = true; ///< exact dissipation per step (about 2× the cost of a step)
+};
+
+template <NormalLaw Law>
+class tangential_law {
+ public:
+  tangential_law(Law law, double friction_coefficient, double compliance_ratio,
+                 history_options options = {})
+      : law_(std::move(law)),
+        f_(detail::require_nonnegative("tangential law", "friction coefficient f", friction_coefficient)),
+        kappa_(detail::require_positive("tangential law", "kappa", compliance_ratio)),
+        delta_(detail::require_nonnegative("tangential law", "merge tolerance", options.merge_tolerance)),
+        track_(options.track_dissipation && Law::has_finite_approach) {}
+
+  [[nodiscard]] const Law& law() const noexcept { return law_; }
+  [[nodiscard]] double friction_coefficient() const noexcept { return f_; }
+  [[nodiscard]] double compliance_ratio() const noexcept { return kappa_; }
+
+  // ---- steps ---------------------------------------------------------------------------
+
+  /// Displacement control: the straight segment from the current (ζ, ξ) to (ζ1, ξ1).
+  template <class S>
+  step_result step(contact_state<S>& st, double zeta1, double xi1) const noexcept
+    requires(Law::has_finite_approach)
+  {
+    return advance(st, zeta1, xi1);
+  }
+  /// Normal step at constant ξ; tangential step at constant ζ.
+  template <class S>
+  step_result step_normal(contact_state<S>& st, double zeta1) const noexcept
+    requires(Law::has_finite_approach)
+  {
+    return advance(st, zeta1, st.xi);
+  }
+  template <class S>
+  step_result step_tangential(contact_state<S>& st, double xi1) const noexcept
+    requires(Law::has_finite_approach)
+  {
+    return advance(st, st.lambda, xi1);
+  }
+
+  /// Force control to (F_z1, F_x1): λ1 from the inverse law, then the ξ1 at which the
+  /// straight segment ends with F_x1 (unique while |F_x1| < f F_z1). For 2D laws the
+  /// segment is straight in the law's own parameter and ξ is not defined.
+  /// Throws model_error at or beyond sliding, invalid_parameter for non-finite input.
+  template <class S>
+  step_result step_force(contact_state<S>& st, double normal_force, double tangential_force) const {
+    if (!std::isfinite(normal_force) || normal_force < 0)
+      throw invalid_parameter("force control", "Fz", normal_force, "finite and >= 0");
+    if (!std::isfinite(tangential_force))
+      throw invalid_parameter("force control", "Fx", tangential_force, "finite");
+    if (normal_force == 0) {
+      if (tangential_force != 0)
+        throw model_error(fmt::format("force control: Fx = {} with Fz = 0: the bodies are apart", tangential_force));
+      return advance(st, 0.0, st.xi);
+    }
+    if (!(std::abs(tangential_force) < f_ * normal_force))
+      throw model_error(fmt::format(
+          "force control: |Fx| = {} >= f*Fz = {}: the contact slides; use displacement control",
+          std::abs(tangential_force), f_ * normal_force));
+    const double lambda1 = approach(law_, normal_force);
+    return advance(st, lambda1, st.xi + displacement_for_force(st, lambda1, tangential_force));
+  }
+
+  /// Proportional loading dF_x = tanβ dF_z from the current state to F_z1 (the paper's
+  /// eqs. 12–13): no slip while |tanβ| < f on a rising load.
+  template <class S>
+  step_result step_proportional(contact_state<S>& st, double normal_force, double tan_beta) const {
+    const double fz0 = law_.force(st.lambda);
+    return step_force(st, normal_force, st.tangential_force + tan_beta * (normal_force - fz0));
+  }
+
+  // ---- queries (no side effects) ---------------------------------------------------------
+
+  template <class S>
+  [[nodiscard]] double normal_force(const contact_state<S>& st) const noexcept { return law_.force(st.lambda); }
+
+  template <class S>
+  [[nodiscard]] slip_zone slip(const contact_state<S>& st) const noexcept {
+    const double a = law_.contact_radius(st.lambda);
+    if (st.bands.empty()) return {st.lambda, a, a, 0};
+    const band& top = st.bands.back();
+    if (std::abs(top.weight) < f_ || f_ == 0) return {st.lambda, a, a, 0};
+    return {top.level, law_.contact_radius(top.level), a, top.weight > 0 ? 1 : -1};
+  }
+
+  /// q(x) = Σ w_j [p(x;λ_{j+1}) − p(x;λ_j)]; O(bands that x lies in).
+  template <class S>
+  [[nodiscard]] double traction(const contact_state<S>& st, double x) const noexcept {
+    double q = 0, upper = st.lambda;
+    for (std::size_t j = st.bands.size(); j-- > 0;) {
+      const band& b = st.bands[j];
+      if (law_.pressure(x, upper) == 0 && law_.contact_radius(upper) <= std::abs(x)) break;
+      q += b.weight * pressure_difference(law_, x, upper, b.level);
+      upper = b.level;
+    }
+    return q;
+  }
+  template <class S>
+  [[nodiscard]] double pressure(const contact_state<S>& st, double x) const noexcept {
+    return law_.pressure(x, st.lambda);
+  }
+
+  template <class S>
+  [[nodiscard]] tangent_stiffness stiffness(const contact_state<S>& st) const noexcept {
+    if (st.bands.empty() || !(st.lambda > 0)) return {0, 0, 0, 0};
+    const double k_top = law_.stiffness(st.lambda);
+    const band& top = st.bands.back();
+    double unloading = 0;
+    if (f_ > 0 && std::abs(top.weight) >= f_) {
+      const int s = top.weight > 0 ? 1 : -1;
+      unloading = s * f_ * (k_top - front_stiffness(st, s));
+    }
+    return {front_stiffness(st, +1) / kappa_, front_stiffness(st, -1) / kappa_, 0.0, unloading};
+  }
+
+  /// Stored tangential energy E_t = ∫ w(h) u(h) F'(h) dh with u(h) = κ ∫_h^λ w (theory.md).
+  template <class S>
+  [[nodiscard]] double stored_energy(const contact_state<S>& st) const noexcept
+    requires(Law::has_finite_approach)
+  {
+    double energy = 0, u_upper = 0, upper = st.lambda;
+    for (std::size_t j = st.bands.size(); j-- > 0;) {
+      const band& b = st.bands[j];
+      const double span = (j + 1 == st.bands.size()) ? force_difference(law_, upper, b.level) : b.force_span;
+      const double width = upper - b.level;
+      const double tail = force_integral(law_, upper) - force_integral(law_, b.level) - width * law_.force(b.level);
+      energy += b.weight * u_upper * span + kappa_ * b.weight * b.weight * tail;
+      u_upper += kappa_ * b.weight * width;
+      upper = b.level;
+    }
+    return energy;
+  }
+
+ private:
+  // ---- the segment ----------------------------------------------------------------------
+
+  template <class S>
+  step_result advance(contact_state<S>& st, double lambda1, double xi1) const noexcept {
+    const double dxi = xi1 - st.xi;
+    if (track_) st.dissipation += segment_dissipation(st, lambda1, dxi);
+    if (!(lambda1 > 0)) {
+      st.bands.clear();
+      st.lambda = lambda1;
+      st.xi = xi1;
+      st.tangential_force = 0;
+      return {step_regime::separated, 0};
+    }
+    const double lambda0 = st.bands.empty() ? 0.0 : st.lambda;
+    double rest;  // the part of Δξ the memory must take up by slip
+    if (lambda1 > lambda0) {
+      const double width = lambda1 - lambda0;
+      const double limit = f_ * kappa_ * width;
+      const double w = std::abs(dxi) <= limit ? dxi / (kappa_ * width) : std::copysign(f_, dxi);
+      rest = std::abs(dxi) <= limit ? 0.0 : dxi - std::copysign(limit, dxi);
+      add_band(st, lambda0, w, lambda1);
+    } else {
+      rest = dxi + cut(st, lambda1);
+    }
+    st.lambda = lambda1;
+    st.xi = xi1;
+    step_result result{step_regime::stuck, 0};
+    if (rest != 0 && f_ > 0) {
+      const double sliding = overwrite(st, rest);
+      result = {sliding > 0 ? step_regime::gross_slip : step_regime::partial_slip, std::copysign(sliding, rest)};
+    } else if (rest != 0) {  // f = 0: nothing sticks; the memory is a zero band
+      st.bands.clear();
+      st.bands.push_back({0, 0, 0, 0});
+      result = {step_regime::gross_slip, rest};
+    }
+    const band& top = st.bands.back();
+    st.tangential_force = top.force_below + top.weight * force_difference(law_, st.lambda, top.level);
+    check_invariants(st);
+    return result;
+  }
+
+  /// Pushes a band starting at `level` (the current top ends there). A full fixed stack
+  /// first merges its cheapest pair; with δ > 0 a new band close in weight to the top is
+  /// merged into it. `upper` is where the new band ends (for the δ-merge).
+  template <class S>
+  void add_band(contact_state<S>& st, double level, double weight, double upper) const noexcept {
+    auto& bands = st.bands;
+    if (bands.empty()) {
+      bands.push_back({level, weight, 0, 0});
+      return;
+    }
+    band& top = bands.back();
+    if (top.weight == weight) return;  // the top band simply extends
+    top.force_span = force_difference(law_, level, top.level);
+    if (delta_ > 0 && std::abs(top.weight - weight) <= delta_ * f_ && std::abs(weight) < f_) {
+      const double span_new = force_difference(law_, upper, level);
+      st.error_bound += merge_bound(top.weight, top.force_span, weight, span_new);
+      top.weight = merged_weight(top.weight, top.force_span, weight, span_new);
+      return;
+    }
+    if (bands.full()) merge_cheapest(st);
+    const band& below = bands.back();
+    bands.push_back({level, weight, 0, below.force_below + below.weight * below.force_span});
+  }
+
+  /// Merging keeps F_x now (span-weighted weight); the bound Σ|Δw_j|·span_j holds for every
+  /// later state too, because shift-and-clip is non-expansive spring by spring (docs/history.md).
+  static double merged_weight(double w1, double s1, double w2, double s2) noexcept {
+    return s1 + s2 > 0 ? (w1 * s1 + w2 * s2) / (s1 + s2) : w1;
+  }
+  static double merge_bound(double w1, double s1, double w2, double s2) noexcept {
+    return s1 + s2 > 0 ? std::abs(w1 - w2) * 2 * s1 * s2 / (s1 + s2) : 0.0;
+  }
+
+  template <class S>
+  void merge_cheapest(contact_state<S>& st) const noexcept {
+    auto& bands = st.bands;
+    std::size_t best = 0;
+    double best_bound = std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0; i + 1 < bands.size(); ++i) {
+      const double bound = merge_bound(bands[i].weight, bands[i].force_span, bands[i + 1].weight,
+                                       bands[i + 1].force_span);
+      if (bound < best_bound) best_bound = bound, best = i;
+    }
+    band& lo = bands[best];
+    const band& hi = bands[best + 1];
+    lo.weight = merged_weight(lo.weight, lo.force_span, hi.weight, hi.force_span);
+    lo.force_span += hi.force_span;
+    bands.erase_above(best);
+    st.error_bound += best_bound;
+  }
+
+  /// Drops the memory above λ1 (< λ); returns what it carried, κ ∫_{λ1}^{λ} w.
+  template <class S>
+  double cut(contact_state<S>& st, double lambda1) const noexcept {
+    auto& bands = st.bands;
+    double carried = 0, upper = st.lambda;
+    while (bands.back().level >= lambda1) {
+      carried += kappa_ * bands.back().weight * (upper - bands.back().level);
+      upper = bands.back().level;
+      bands.pop_back();
+    }
+    return carried + kappa_ * bands.back().weight * (upper - lambda1);
+  }
+
+  /// Rewrites the top of the memory with w = s·f until the slip |rest| is taken up; returns
+  /// the part left over when the whole contact slides (gross slip), else 0.
+  template <class S>
+  double overwrite(contact_state<S>& st, double rest) const noexcept {
+    auto& bands = st.bands;
+    const double s = rest > 0 ? 1.0 : -1.0;
+    double remaining = std::abs(rest), upper = st.lambda;
+    while (!bands.empty()) {
+      const band& top = bands.back();
+      const double room = kappa_ * (f_ - s * top.weight);
+      if (room * (upper - top.level) > remaining) {
+        const double front = upper - remaining / room;
+        if (front > top.level) {
+          add_band(st, front, s * f_, upper);
+          return 0;
+        }
+      }
+      remaining = std::max(0.0, remaining - room * (upper - top.level));
+      upper = top.level;
+      bands.pop_back();
+    }
+    bands.push_back({0, s * f_, 0, 0});
+    return remaining;
+  }
+
+  /// The Δξ of the straight segment to λ1 that ends with F_x = target (force control);
+  /// reads the state only.
+  template <class S>
+  double displacement_for_force(const contact_state<S>& st, double lambda1, double target) const {
+    const auto& bands = st.bands;
+    const double lambda0 = bands.empty() ? 0.0 : st.lambda;
+    if (lambda1 > lambda0) {
+      const double span = force_difference(law_, lambda1, lambda0);
+      const double w = (target - st.tangential_force) / span;
+      if (std::abs(w) <= f_) return kappa_ * w * (lambda1 - lambda0);
+      const double s = w > 0 ? 1.0 : -1.0;
+      const double taken = kappa_ * s * f_ * (lambda1 - lambda0);
+      const double left = target - (st.tangential_force + s * f_ * span);
+      return taken + slip_for_force(st, bands.size(), lambda0, left);
+    }
+    double carried = 0, upper = st.lambda;
+    std::size_t j = bands.size();
+    while (bands[j - 1].level >= lambda1) {
+      carried += kappa_ * bands[j - 1].weight * (upper - bands[j - 1].level);
+      upper = bands[--j].level;
+    }
+    const band& b = bands[j - 1];
+    carried += kappa_ * b.weight * (upper - lambda1);
+    const double fx_cut = b.force_below + b.weight * force_difference(law_, lambda1, b.level);
+    return slip_for_force(st, j, lambda1, target - fx_cut) - carried;
+  }
+
+  /// Slip (ξ units) that raises F_x by `change` by overwriting bands [0, count) from `upper`.
+  template <class S>
+  double slip_for_force(const contact_state<S>& st, std::size_t count, double upper, double change) const {
+    if (change == 0) return 0;
+    const double s = change > 0 ? 1.0 : -1.0;
+    double remaining = std::abs(change), slip = 0;
+    for (std::size_t j = count; j-- > 0;) {
+      const band& b = st.bands[j];
+      const double room = f_ - s * b.weight;
+      const double span = (j + 1 == count) ? force_difference(law_, upper, b.level) : b.force_span;
+      if (room * span > remaining) {
+        const double need = remaining / room;  // F(upper) − F(front)
+        std::uintmax_t iters = 100;
+        const auto [lo, hi] = boost::math::tools::toms748_solve(
+            [&](double gap) { return force_difference(law_, upper, upper - gap) - need; }, 0.0,
+            upper - b.level, -need, span - need, boost::math::tools::eps_tolerance<double>(50), iters);
+        return s * (slip + kappa_ * room * 0.5 * (lo + hi));
+      }
+      remaining -= room * span;
+      slip += kappa_ * room * (upper - b.level);
+      upper = b.level;
+    }
+    throw model_error("force control: the target tangential force is beyond sliding");
+  }
+
+  /// F'(U) at the top U of the highest band that can still take slip in direction s.
+  template <class S>
+  double front_stiffness(const contact_state<S>& st, int s) const noexcept {
+    double upper = st.lambda;
+    for (std::size_t j = st.bands.size(); j-- > 0;) {
+      if (f_ - s * st.bands[j].weight > 0) return law_.stiffness(upper);
+      upper = st.bands[j].level;
+    }
+    return 0;
+  }
+
+  // ---- exact dissipation of a straight segment (docs/history.md, "Dissipation") ----------
+  //
+  // Spring h (density dF'(h)) sticks until its free motion reaches a bound ±fκ(ζ(t) − h),
+  // then rides it; friction work f·k(h)(ζ(t) − h)·ρ dt with slip rate ρ = sΔξ − fκΔζ.
+  // Within a band every quantity is linear in h, so the work is a quadratic in y = b − h
+  // integrated against dF': moments M_m = ∫_{[a,b]} (b − h)^m dF'(h) in closed form.
+
+  struct moments {
+    double m0, m1, m2;
+  };
+  moments spring_moments(double a, double b) const noexcept {
+    const double ka = a > 0 ? law_.stiffness(a) : 0.0;  // the atom of dF' at 0 is included
+    const double w = b - a;
+    if (w > 1e-2 * b) {  // closed form: Taylor remainders of F and ∫F, fine while the piece is thick
+      const double m1 = force_difference(law_, b, a) - w * ka;
+      const double m2 = 2 * (force_integral(law_, b) - force_integral(law_, a) - w * law_.force(a)) - w * w * ka;
+      return {law_.stiffness(b) - ka, m1, m2};
+    }
+    // Thin piece: the remainders cancel to (w/b)² of their terms; integrate F''(h)(b − h)^m
+    // by 3-point Gauss–Legendre instead, F'' by a central difference of the stiffness
+    // (relative error ~1e-11, against eps·(b/w)² for the closed form).
+    const double half = 0.5 * w, mid = a + half, node = half * std::sqrt(0.6);
+    moments m{law_.stiffness(b) - ka, 0, 0};
+    for (const auto [h, weight] : {std::pair{mid - node, 5.0 / 9}, std::pair{mid, 8.0 / 9}, std::pair{mid + node, 5.0 / 9}}) {
+      const double step = 6e-6 * h;
+      const double curvature = (law_.stiffness(h + step) - law_.stiffness(h - step)) / (2 * step);
+      const double y = b - h;
+      m.m1 += weight * half * curvature * y;
+      m.m2 += weight * half * curvature * y * y;
+    }
+    return m;
+  }
+  double integrate_quadratic(double a, double b, double q0, double q1, double q2) const noexcept {
+    const moments m = spring_moments(a, b);
+    return q0 * m.m0 + q1 * m.m1 + q2 * m.m2;
+  }
+
+  template <class S>
+  double segment_dissipation(const contact_state<S>& st, double lambda1, double dxi) const noexcept {
+    if (f_ == 0) return 0;
+    const double z0 = st.bands.empty() ? 0.0 : st.lambda;
+    const double z1 = std::max(lambda1, 0.0);
+    const double dz = z1 - z0;
+    const double fk = f_ * kappa_;
+    double total = 0;
+    if (dz > 0 && std::abs(dxi) > fk * dz)  // springs touching during the step, slipping at once
+      total += f_ * (std::abs(dxi) - fk * dz) * spring_moments(z0, z1).m2 / (2 * dz);
+    double u_upper = 0, upper = z0;
+    for (std::size_t j = st.bands.size(); j-- > 0;) {
+      const band& b = st.bands[j];
+      if (z1 < upper) total += leaving_work(std::max(b.level, z1), upper, u_upper, b.weight, z0, dz, dxi);
+      if (b.level < z1) {
+        const double top = std::min(upper, z1);
+        const double u_top = u_upper + kappa_ * b.weight * (upper - top);
+        bool below_hits = false;
+        total += staying_work(b.level, top, u_top, b.weight, z0, z1, dz, dxi, below_hits);
+        if (!below_hits) break;
+      }
+      u_upper += kappa_ * b.weight * (upper - b.level);
+      upper = b.level;
+    }
+    return total;
+  }
+
+  /// Springs in [a, b] that stay in contact (t_out = 1); u_b = u_old(b). Sets more_below
+  /// when the hitting region reaches a (the band below may hit too).
+  double staying_work(double a, double b, double u_b, double w, double z0, double z1, double dz, double dxi,
+                      bool& more_below) const noexcept {
+    more_below = false;
+    const double end_free = u_b + dxi;
+    const double bound_b = f_ * kappa_ * (z1 - b);
+    if (!(std::abs(end_free) > bound_b)) return 0;
+    const double s = end_free > 0 ? 1.0 : -1.0;
+    const double rho = s * dxi - f_ * kappa_ * dz;
+    if (!(rho > 0)) return 0;
+    const double gb = bound_b - s * end_free;         // < 0
+    const double slope = kappa_ * (f_ - s * w);        // dg/dy
+    double ymax = b - a;
+    if (slope > 0 && -gb / slope < ymax) ymax = -gb / slope;
+    else more_below = true;
+    const double thb = (f_ * kappa_ * (z0 - b) - s * u_b) / rho;
+    const double a1 = slope / rho;
+    const double a0 = 1 - thb;
+    const double c0 = z0 + z1 - 2 * b + thb * dz, c1 = 2 + a1 * dz;
+    const double q0 = 0.5 * a0 * c0, q1 = 0.5 * (a0 * c1 - a1 * c0), q2 = -0.5 * a1 * c1;
+    return f_ * rho * integrate_quadratic(b - ymax, b, q0, q1, q2);
+  }
+
+  /// Springs in [a, b] that leave contact during the step (λ falls below them).
+  double leaving_work(double a, double b, double u_b, double w, double z0, double dz, double dxi) const noexcept {
+    const double fall = -dz;  // > 0
+    // free motion at the moment of leaving: V(y) = V_b + y·(κw + Δξ/|Δζ|), y = b − h
+    const double v_b = u_b + (z0 - b) * dxi / fall;
+    const double v_slope = kappa_ * w + dxi / fall;
+    const double v_a = v_b + v_slope * (b - a);
+    if ((v_b > 0 && v_a < 0) || (v_b < 0 && v_a > 0)) {
+      const double y_root = -v_b / v_slope;
+      const double h_root = b - y_root;
+      return leaving_piece(h_root, b, u_b, w, z0, fall, dxi, v_b) +
+             leaving_piece(a, h_root, u_b + kappa_ * w * y_root, w, z0, fall, dxi, v_a);
+    }
+    return leaving_piece(a, b, u_b, w, z0, fall, dxi, v_b != 0 ? v_b : v_a);
+  }
+  double leaving_piece(double a, double b, double u_b, double w, double z0, double fall, double dxi,
+                       double v_sign) const noexcept {
+    if (!(b > a) || v_sign == 0) return 0;
+    const double s = v_sign > 0 ? 1.0 : -1.0;
+    const double rho = s * dxi + f_ * kappa_ * fall;
+    if (!(rho > 0)) return 0;
+    const double thb = (f_ * kappa_ * (z0 - b) - s * u_b) / rho;
+    const double e0 = (z0 - b) / fall - thb;
+    const double e1 = 1 / fall - kappa_ * (f_ - s * w) / rho;
+    const double q0 = 0.5 * fall * e0 * e0, q1 = fall * e0 * e1, q2 = 0.5 * fall * e1 * e1;
+    return f_ * rho * integrate_quadratic(a, b, q0, q1, q2);
+  }
+
+  template <class S>
+  void check_invariants([[maybe_unused]] const contact_state<S>& st) const noexcept {
+#if defined(ELFRIC_CHECKED)
+    const auto& bands = st.bands;
+    const auto fail = [](const char* what, std::size_t j) {
+      std::fprintf(stderr, "elfric: engine invariant violated: %s (band %zu)\n", what, j);
+      std::abort();
+    };
+    if (bands.empty() || bands[0].level != 0) fail("the bottom band starts at 0", 0);
+    for (std::size_t j = 0; j < bands.size(); ++j) {
+      if (!(std::abs(bands[j].weight) <= f_ * (1 + 1e-15))) fail("|w| <= f", j);
+      const double upper = j + 1 < bands.size() ? bands[j + 1].level : st.lambda;
+      if (!(bands[j].level < upper)) fail("band levels increase strictly, below lambda", j);
+    }
+#endif
+  }
+
+  Law law_;
+  double f_, kappa_, delta_;
+  bool track_;
+};
+
+}  // namespace elfric
