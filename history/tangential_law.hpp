@@ -397,7 +397,7 @@ class tangential_law {
     // (relative error ~1e-11, against eps·(b/w)² for the closed form).
     const double half = 0.5 * w, mid = a + half, node = half * std::sqrt(0.6);
     moments m{law_.stiffness(b) - ka, 0, 0};
-    for (const auto [h, weight] : {std::pair{mid - node, 5.0 / 9}, std::pair{mid, 8.0 / 9}, std::pair{mid + node, 5.0 / 9}}) {
+    for (const auto& [h, weight] : {std::pair{mid - node, 5.0 / 9}, std::pair{mid, 8.0 / 9}, std::pair{mid + node, 5.0 / 9}}) {
       const double step = 6e-6 * h;
       const double curvature = (law_.stiffness(h + step) - law_.stiffness(h - step)) / (2 * step);
       const double y = b - h;

@@ -1,0 +1,130 @@
+// elfric history: a load path through the tangential law with memory, one CSV row per vertex.
+#include <memory>
+
+#include <fmt/format.h>
+
+#include <elfric/history/tangential_law.hpp>
+#include <elfric/models/parse.hpp>
+#include <elfric/models/path_file.hpp>
+
+#include "common.hpp"
+
+namespace elfric::cli {
+
+namespace {
+struct history_options_cli {
+  law_options law;
+  double friction = -1;
+  std::optional<double> kappa;
+  std::string path, control = "displacement";
+  double merge_tolerance = 0;
+  int capacity = 0;
+};
+
+const char* regime_name(step_regime r) {
+  switch (r) {
+    case step_regime::stuck: return "stuck";
+    case step_regime::partial_slip: return "partial-slip";
+    case step_regime::gross_slip: return "gross-slip";
+    case step_regime::separated: return "separated";
+  }
+  return "";
+}
+
+template <class Law>
+double kappa_for(const Law& law, const std::optional<contact_pair>& pair, const std::optional<double>& kappa) {
+  if (kappa) return *kappa;
+  if constexpr (requires { law.compliance_ratio(); }) return law.compliance_ratio();
+  if (pair) return pair->compliance_ratio();
+  throw input_error(fmt::format("--kappa is required for law {} (no --body to derive it from)", law.name()));
+}
+
+template <class State, class Law>
+std::string run_path(const tangential_law<Law>& engine, const load_path& path) {
+  constexpr bool has_xi = Law::has_finite_approach;
+  std::string out = "zeta,xi,Fz,Fx,stick,dissipation,bands,regime,error_bound\n";
+  State st;
+  for (const auto& v : path.vertices) {
+    step_result r;
+    if (path.control == path_control::force) {
+      try {
+        r = engine.step_force(st, v.first, v.second);
+      } catch (const std::exception& e) {
+        throw model_error(fmt::format("{}:{}: {}", path.source, v.line, e.what()));
+      }
+    } else if constexpr (has_xi) {
+      r = engine.step(st, v.first, v.second);
+    }
+    const auto slip = engine.slip(st);
+    const std::string stick =
+        slip.contact_radius > 0 ? fmt::format("{:.17g}", slip.stick_radius / slip.contact_radius) : "";
+    out += fmt::format("{:.17g},{},{:.17g},{:.17g},{},{},{},{},{:.17g}\n", st.lambda,
+                       has_xi ? fmt::format("{:.17g}", st.xi) : "", engine.normal_force(st), st.tangential_force,
+                       stick, has_xi ? fmt::format("{:.17g}", st.dissipation) : "", st.bands.size(),
+                       regime_name(r.regime), st.error_bound);
+  }
+  return out;
+}
+
+template <class Law>
+std::string run_with_capacity(const tangential_law<Law>& engine, const load_path& path, int capacity) {
+  switch (capacity) {
+    case 0: return run_path<dynamic_state>(engine, path);
+    case 4: return run_path<fixed_state<4>>(engine, path);
+    case 8: return run_path<fixed_state<8>>(engine, path);
+    case 16: return run_path<fixed_state<16>>(engine, path);
+    case 32: return run_path<fixed_state<32>>(engine, path);
+    case 64: return run_path<fixed_state<64>>(engine, path);
+    default: throw input_error(fmt::format("--capacity = {} must be one of 4, 8, 16, 32, 64 (or 0: exact)", capacity));
+  }
+}
+
+std::string run_history(const history_options_cli& o) {
+  const auto pair = make_pair(o.law.bodies);
+  const any_law law = make_law(o.law, pair);
+  if (!(o.friction >= 0) || !std::isfinite(o.friction))
+    throw input_error(fmt::format("--friction = {} must be finite and >= 0", o.friction));
+  if (o.kappa && !(*o.kappa > 0 && std::isfinite(*o.kappa)))
+    throw input_error(fmt::format("--kappa = {} must be finite and > 0", *o.kappa));
+  if (o.control != "displacement" && o.control != "force")
+    throw input_error(fmt::format("--control = '{}' must be displacement or force", o.control));
+  const auto control = o.control == "force" ? path_control::force : path_control::displacement;
+  return std::visit(
+      [&](const auto& l) {
+        using L = std::decay_t<decltype(l)>;
+        if (control == path_control::displacement && !L::has_finite_approach)
+          throw input_error(fmt::format(
+              "--control displacement: law {} has no finite approach; use --control force (or a reference depth)",
+              l.name()));
+        const tangential_law<L> engine(l, o.friction, kappa_for(l, pair, o.kappa),
+                                       history_options{o.merge_tolerance, true});
+        const load_path path = read_load_path(o.path, control);  // after validating the options
+        return run_with_capacity(engine, path, o.capacity);
+      },
+      law);
+}
+}  // namespace
+
+void add_history_command(CLI::App& root, command& selected) {
+  auto opts = std::make_shared<history_options_cli>();
+  CLI::App* sub = root.add_subcommand(
+      "history",
+      std::string("A load path through the tangential law with memory (exact for piecewise-linear paths).\n"
+                  "Output CSV: zeta,xi,Fz,Fx,stick,dissipation,bands,regime,error_bound, one row per vertex;\n"
+                  "stick = c/a (1 fully stuck, 0 gross slip), dissipation cumulative, bands = memory depth,\n"
+                  "error_bound = bound on |Fx - exact| from merging (0 in the exact mode).\n") +
+          units_note);
+  add_law_options(*sub, opts->law);
+  sub->add_option("--friction", opts->friction, "Coulomb coefficient f >= 0")->required();
+  sub->add_option("--kappa", opts->kappa, "compliance ratio kappa (default: E*/(4G*) of the bodies)");
+  sub->add_option("--path", opts->path,
+                  "CSV with a header: columns zeta,xi (displacement) or Fz,Fx (force); '#' comments; '-' = stdin")
+      ->required();
+  sub->add_option("--control", opts->control, "displacement (default) or force");
+  sub->add_option("--merge-tolerance", opts->merge_tolerance, "merge bands whose weights differ by <= delta*f");
+  sub->add_option("--capacity", opts->capacity, "fixed memory of 4, 8, 16, 32 or 64 bands (default 0: exact)");
+  sub->footer(law_list_help());
+  sub->callback([opts, &selected] { selected = [opts] { return run_guarded([&] { return run_history(*opts); }); }; });
+}
+
+}  // namespace elfric::cli
