@@ -28,6 +28,9 @@ struct contact_state {
   double tangential_force = 0; ///< F_x (per unit length for 2D laws), cached after each step
   double error_bound = 0;      ///< rigorous bound on |F_x − F_x,exact| from merging, now and later
   double dissipation = 0;      ///< cumulative frictional dissipation (when tracked)
+  /// λ − (top band's level), kept exactly: a slip front ξ/(fκ) below λ is resolved to
+  /// its own precision, not to an ulp of λ (micro-slip, Mindlin's small-amplitude limit).
+  double top_width = 0;
   Storage bands{};
 };
 

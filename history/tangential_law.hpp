@@ -170,8 +170,9 @@ class tangential_law {
     double energy = 0, u_upper = 0, upper = st.lambda;
     for (std::size_t j = st.bands.size(); j-- > 0;) {
       const band& b = st.bands[j];
-      const double span = (j + 1 == st.bands.size()) ? force_difference(law_, upper, b.level) : b.force_span;
-      const double width = upper - b.level;
+      const bool top = j + 1 == st.bands.size();
+      const double span = top ? force_drop(law_, upper, st.top_width) : b.force_span;
+      const double width = top ? st.top_width : upper - b.level;
       const double tail = force_integral(law_, upper) - force_integral(law_, b.level) - width * law_.force(b.level);
       energy += b.weight * u_upper * span + kappa_ * b.weight * b.weight * tail;
       u_upper += kappa_ * b.weight * width;
@@ -189,6 +190,7 @@ class tangential_law {
     if (track_) st.dissipation += segment_dissipation(st, lambda1, dxi);
     if (!(lambda1 > 0)) {
       st.bands.clear();
+      st.top_width = 0;
       st.lambda = lambda1;
       st.xi = xi1;
       st.tangential_force = 0;
@@ -201,7 +203,7 @@ class tangential_law {
       const double limit = f_ * kappa_ * width;
       const double w = std::abs(dxi) <= limit ? dxi / (kappa_ * width) : std::copysign(f_, dxi);
       rest = std::abs(dxi) <= limit ? 0.0 : dxi - std::copysign(limit, dxi);
-      add_band(st, lambda0, w, lambda1);
+      add_band(st, w, width);
     } else {
       rest = dxi + cut(st, lambda1);
     }
@@ -214,36 +216,50 @@ class tangential_law {
     } else if (rest != 0) {  // f = 0: nothing sticks; the memory is a zero band
       st.bands.clear();
       st.bands.push_back({0, 0, 0, 0});
+      st.top_width = st.lambda;
       result = {step_regime::gross_slip, rest};
     }
     const band& top = st.bands.back();
-    st.tangential_force = top.force_below + top.weight * force_difference(law_, st.lambda, top.level);
+    st.tangential_force = top.force_below + top.weight * force_drop(law_, st.lambda, st.top_width);
     check_invariants(st);
     return result;
   }
 
-  /// Pushes a band starting at `level` (the current top ends there). A full fixed stack
-  /// first merges its cheapest pair; with δ > 0 a new band close in weight to the top is
-  /// merged into it. `upper` is where the new band ends (for the δ-merge).
+  /// New material of the given width above the current λ, with weight w. A full fixed
+  /// stack first merges its cheapest pair; with δ > 0 a band close in weight to the top is
+  /// merged into it.
   template <class S>
-  void add_band(contact_state<S>& st, double level, double weight, double upper) const noexcept {
+  void add_band(contact_state<S>& st, double weight, double width) const noexcept {
     auto& bands = st.bands;
     if (bands.empty()) {
-      bands.push_back({level, weight, 0, 0});
+      bands.push_back({0, weight, 0, 0});
+      st.top_width = width;
       return;
     }
     band& top = bands.back();
-    if (top.weight == weight) return;  // the top band simply extends
-    top.force_span = force_difference(law_, level, top.level);
-    if (delta_ > 0 && std::abs(top.weight - weight) <= delta_ * f_ && std::abs(weight) < f_) {
-      const double span_new = force_difference(law_, upper, level);
-      st.error_bound += merge_bound(top.weight, top.force_span, weight, span_new);
-      top.weight = merged_weight(top.weight, top.force_span, weight, span_new);
+    if (top.weight == weight) {  // the top band simply extends
+      st.top_width += width;
       return;
     }
+    top.force_span = force_drop(law_, st.lambda, st.top_width);
+    if (delta_ > 0 && std::abs(top.weight - weight) <= delta_ * f_ && std::abs(weight) < f_) {
+      const double span_new = force_drop(law_, st.lambda + width, width);
+      st.error_bound += merge_bound(top.weight, top.force_span, weight, span_new);
+      top.weight = merged_weight(top.weight, top.force_span, weight, span_new);
+      st.top_width += width;
+      return;
+    }
+    push_top(st, st.lambda, weight, width);
+  }
+
+  /// Pushes the top band [level, level + width) above the (finalised) current top.
+  template <class S>
+  void push_top(contact_state<S>& st, double level, double weight, double width) const noexcept {
+    auto& bands = st.bands;
     if (bands.full()) merge_cheapest(st);
     const band& below = bands.back();
     bands.push_back({level, weight, 0, below.force_below + below.weight * below.force_span});
+    st.top_width = width;
   }
 
   /// Merging keeps F_x now (span-weighted weight); the bound Σ|Δw_j|·span_j holds for every
@@ -277,12 +293,19 @@ class tangential_law {
   template <class S>
   double cut(contact_state<S>& st, double lambda1) const noexcept {
     auto& bands = st.bands;
-    double carried = 0, upper = st.lambda;
+    if (bands.back().level < lambda1) {  // within the top band: its width shrinks by the fall
+      const double fall = st.lambda - lambda1;
+      st.top_width -= fall;
+      return kappa_ * bands.back().weight * fall;
+    }
+    double carried = kappa_ * bands.back().weight * st.top_width, upper = bands.back().level;
+    bands.pop_back();
     while (bands.back().level >= lambda1) {
       carried += kappa_ * bands.back().weight * (upper - bands.back().level);
       upper = bands.back().level;
       bands.pop_back();
     }
+    st.top_width = lambda1 - bands.back().level;
     return carried + kappa_ * bands.back().weight * (upper - lambda1);
   }
 
@@ -292,72 +315,90 @@ class tangential_law {
   double overwrite(contact_state<S>& st, double rest) const noexcept {
     auto& bands = st.bands;
     const double s = rest > 0 ? 1.0 : -1.0;
-    double remaining = std::abs(rest), upper = st.lambda;
-    while (!bands.empty()) {
-      const band& top = bands.back();
-      const double room = kappa_ * (f_ - s * top.weight);
-      if (room * (upper - top.level) > remaining) {
-        const double front = upper - remaining / room;
-        if (front > top.level) {
-          add_band(st, front, s * f_, upper);
+    double remaining = std::abs(rest), upper = st.lambda, above = 0;  // above: width popped so far
+    for (bool top_band = true; !bands.empty(); top_band = false) {
+      band& t = bands.back();
+      const double room = kappa_ * (f_ - s * t.weight);
+      const double extent = top_band ? st.top_width : upper - t.level;
+      if (room * extent > remaining) {
+        const double depth = remaining / room;  // of the new front below `upper`
+        if (depth < extent) {
+          const double span = top_band ? force_drop(law_, st.lambda, st.top_width) : t.force_span;
+          t.force_span = span - force_drop(law_, upper, depth);
+          push_top(st, upper - depth, s * f_, above + depth);
           return 0;
         }
       }
-      remaining = std::max(0.0, remaining - room * (upper - top.level));
-      upper = top.level;
+      remaining = std::max(0.0, remaining - room * extent);
+      above += extent;
+      upper = t.level;
       bands.pop_back();
     }
     bands.push_back({0, s * f_, 0, 0});
+    st.top_width = st.lambda;
     return remaining;
   }
 
   /// The Δξ of the straight segment to λ1 that ends with F_x = target (force control);
-  /// reads the state only.
+  /// reads the state only, mirroring advance().
   template <class S>
   double displacement_for_force(const contact_state<S>& st, double lambda1, double target) const {
     const auto& bands = st.bands;
     const double lambda0 = bands.empty() ? 0.0 : st.lambda;
     if (lambda1 > lambda0) {
-      const double span = force_difference(law_, lambda1, lambda0);
+      const double width = lambda1 - lambda0;
+      const double span = force_drop(law_, lambda1, width);
       const double w = (target - st.tangential_force) / span;
-      if (std::abs(w) <= f_) return kappa_ * w * (lambda1 - lambda0);
+      if (std::abs(w) <= f_) return kappa_ * w * width;
       const double s = w > 0 ? 1.0 : -1.0;
-      const double taken = kappa_ * s * f_ * (lambda1 - lambda0);
       const double left = target - (st.tangential_force + s * f_ * span);
-      return taken + slip_for_force(st, bands.size(), lambda0, left);
+      if (bands.empty()) throw model_error("force control: the target tangential force is beyond sliding");
+      return kappa_ * s * f_ * width +
+             slip_for_force(st, bands.size(), lambda0, st.top_width, force_drop(law_, lambda0, st.top_width), left);
     }
-    double carried = 0, upper = st.lambda;
     std::size_t j = bands.size();
-    while (bands[j - 1].level >= lambda1) {
-      carried += kappa_ * bands[j - 1].weight * (upper - bands[j - 1].level);
-      upper = bands[--j].level;
+    double carried, extent;
+    if (bands[j - 1].level < lambda1) {
+      carried = kappa_ * bands[j - 1].weight * (st.lambda - lambda1);
+      extent = st.top_width - (st.lambda - lambda1);
+    } else {
+      carried = kappa_ * bands[j - 1].weight * st.top_width;
+      double upper = bands[--j].level;
+      while (bands[j - 1].level >= lambda1) {
+        carried += kappa_ * bands[j - 1].weight * (upper - bands[j - 1].level);
+        upper = bands[--j].level;
+      }
+      carried += kappa_ * bands[j - 1].weight * (upper - lambda1);
+      extent = lambda1 - bands[j - 1].level;
     }
     const band& b = bands[j - 1];
-    carried += kappa_ * b.weight * (upper - lambda1);
-    const double fx_cut = b.force_below + b.weight * force_difference(law_, lambda1, b.level);
-    return slip_for_force(st, j, lambda1, target - fx_cut) - carried;
+    const double span = force_drop(law_, lambda1, extent);
+    const double fx_cut = b.force_below + b.weight * span;
+    return slip_for_force(st, j, lambda1, extent, span, target - fx_cut) - carried;
   }
 
-  /// Slip (ξ units) that raises F_x by `change` by overwriting bands [0, count) from `upper`.
+  /// Slip (ξ units) that raises F_x by `change` by overwriting bands [0, count) from
+  /// `upper`; the first of them has the given extent and force span.
   template <class S>
-  double slip_for_force(const contact_state<S>& st, std::size_t count, double upper, double change) const {
+  double slip_for_force(const contact_state<S>& st, std::size_t count, double upper, double extent,
+                        double span, double change) const {
     if (change == 0) return 0;
     const double s = change > 0 ? 1.0 : -1.0;
     double remaining = std::abs(change), slip = 0;
     for (std::size_t j = count; j-- > 0;) {
       const band& b = st.bands[j];
+      if (j + 1 != count) extent = upper - b.level, span = b.force_span;
       const double room = f_ - s * b.weight;
-      const double span = (j + 1 == count) ? force_difference(law_, upper, b.level) : b.force_span;
       if (room * span > remaining) {
         const double need = remaining / room;  // F(upper) − F(front)
         std::uintmax_t iters = 100;
         const auto [lo, hi] = boost::math::tools::toms748_solve(
-            [&](double gap) { return force_difference(law_, upper, upper - gap) - need; }, 0.0,
-            upper - b.level, -need, span - need, boost::math::tools::eps_tolerance<double>(50), iters);
+            [&](double depth) { return force_drop(law_, upper, depth) - need; }, 0.0, extent, -need,
+            span - need, boost::math::tools::eps_tolerance<double>(50), iters);
         return s * (slip + kappa_ * room * 0.5 * (lo + hi));
       }
       remaining -= room * span;
-      slip += kappa_ * room * (upper - b.level);
+      slip += kappa_ * room * extent;
       upper = b.level;
     }
     throw model_error("force control: the target tangential force is beyond sliding");
@@ -504,6 +545,8 @@ class tangential_law {
       const double upper = j + 1 < bands.size() ? bands[j + 1].level : st.lambda;
       if (!(bands[j].level < upper)) fail("band levels increase strictly, below lambda", j);
     }
+    const double drift = std::abs(bands.back().level + st.top_width - st.lambda);
+    if (!(st.top_width > 0) || drift > 1e-12 * st.lambda) fail("the top band's width matches its level", bands.size() - 1);
 #endif
   }
 

@@ -59,6 +59,13 @@ class hertz_law {
     const double s1 = std::sqrt(z1), s2 = std::sqrt(z2);
     return force_coef_ * ((z1 - z2) * ((z1 + s1 * s2 + z2) / (s1 + s2)));
   }
+  /// F(ζ) − F(ζ − w) with the width w exact: the same positive sum, Δ = w.
+  [[nodiscard]] double force_drop(double zeta, double width) const noexcept {
+    if (!(width > 0) || !(zeta > 0)) return 0.0;
+    if (!(width < zeta)) return force(zeta) - force(zeta - width);
+    const double z2 = zeta - width, s1 = std::sqrt(zeta), s2 = std::sqrt(z2);
+    return force_coef_ * (width * ((zeta + s1 * s2 + z2) / (s1 + s2)));
+  }
   [[nodiscard]] double approach(double force) const noexcept {
     if (!(force > 0)) return std::isnan(force) ? force : 0.0;
     const double t = std::cbrt(force / force_coef_);

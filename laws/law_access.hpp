@@ -49,6 +49,24 @@ double force_difference(const L& law, double lambda1, double lambda2) noexcept {
   }
 }
 
+/// F_z(λ) − F_z(λ − w) for a width w known exactly (a slip front's depth below λ): no
+/// rounding of λ − w enters. The law's closed form; else its force_difference (which sees
+/// λ − w rounded, i.e. an error of ulp(λ)·F'); else the stiffness integrated over the width.
+template <NormalLaw L>
+double force_drop(const L& law, double lambda, double width) noexcept {
+  if constexpr (requires { { law.force_drop(lambda, width) } noexcept; }) {
+    return law.force_drop(lambda, width);
+  } else if constexpr (requires { { law.force_difference(lambda, lambda) } noexcept; }) {
+    return law.force_difference(lambda, lambda - width);
+  } else {
+    if (!(width > 0)) return 0.0;
+    if (!(lambda > 0)) return 0.0;
+    if (width > 0.25 * lambda) return law.force(lambda) - law.force(lambda - width);
+    return width * boost::math::quadrature::gauss<double, 10>::integrate(
+                       [&](double t) { return law.stiffness(lambda - width * t); }, 0.0, 1.0);
+  }
+}
+
 /// ∫_0^λ F_z: the law's closed form, else adaptive Gauss–Kronrod.
 template <NormalLaw L>
 double force_integral(const L& law, double lambda) noexcept {

@@ -27,10 +27,9 @@ TEST_CASE("Micro-slip: xi/(f kappa zeta) = 1e-14 gives the stick stiffness", "[h
   const double xi = 1e-14 * f * kappa * zeta;
   engine.step_tangential(st, xi);
   const double stick = xi * law.stiffness(zeta) / kappa;
-  // Exact F_x differs from ξF'/κ by O(ξ²): 1e-14 relative. Levels are stored absolutely,
-  // so the front ζ* carries one rounding of ζ: |error| <= f F'(ζ) ulp(ζ) (docs/history.md).
-  const double ulp = std::nextafter(zeta, 2.0) - zeta;
-  CHECK_THAT(st.tangential_force, WithinAbs(stick, f * law.stiffness(zeta) * ulp + 1e-12 * stick));
+  // Exact F_x differs from ξF'/κ by O(ξ²): 1e-14 relative. The front's depth below ζ is
+  // kept exactly (contact_state::top_width), so F_x is good to a few ulps, not to ulp(ζ)·F'.
+  CHECK_THAT(st.tangential_force, WithinRel(stick, 1e-12));
   CHECK_THAT(engine.stiffness(st).dfx_dxi_backward, WithinRel(law.stiffness(zeta) / kappa, 1e-15));
 }
 

@@ -52,10 +52,9 @@ TEST_CASE("Mindlin loading: Q(xi), stick radius, inverse xi(Q)", "[history][mind
     engine.step_normal(st, zeta);
     const auto r = engine.step_tangential(st, mindlin_xi(q));
     CHECK(r.regime == step_regime::partial_slip);
-    // Levels are stored absolutely, so ζ* = ζ − ξ/(fκ) carries an error of an ulp of ζ:
-    // |ΔQ| <= ~1e-16·fP whatever q, i.e. 1e-10 relative once q >= 1e-5 (docs/history.md).
-    CHECK_THAT(st.tangential_force / fp, WithinAbs(q, 4e-16));
-    if (q >= 1e-5) CHECK_THAT(st.tangential_force / fp, WithinRel(q, 1e-10));
+    // Mindlin's ξ(Q) inverted by the engine: 1e-12 relative however small q (the front's
+    // depth is kept exactly, not as a difference of levels).
+    CHECK_THAT(st.tangential_force / fp, WithinRel(q, 1e-12));
     const auto slip = engine.slip(st);
     CHECK_THAT(slip.stick_radius / slip.contact_radius, WithinRel(std::cbrt(1 - q), 1e-10));
   }

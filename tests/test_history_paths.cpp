@@ -3,7 +3,7 @@
 #include <cmath>
 #include <random>
 
-#include <boost/math/quadrature/tanh_sinh.hpp>
+#include <boost/math/quadrature/gauss_kronrod.hpp>
 #include <catch2/catch.hpp>
 
 #include <elfric/history/spring_bed.hpp>
@@ -87,17 +87,22 @@ TEST_CASE("Coulomb's conditions at every step of random paths", "[history][coulo
         if (slip.direction != 0 && x > slip.stick_radius * (1 + 1e-9))  // slip zone: q = ±f p
           CHECK_THAT(q, WithinAbs(slip.direction * fp, 1e-12 * f * p0));
       }
-      // ∫ q dA = F_x: the traction query against the force bookkeeping. q has square-root
-      // edges at every band's contact radius: tanh-sinh between them.
+      // ∫ q dA = F_x: the traction query against the force bookkeeping. Between consecutive
+      // band radii q is smooth but for a square-root edge at the upper end, which the
+      // substitution r = hi − (hi − lo)t² removes; then Gauss–Kronrod converges fast.
       std::vector<double> edges{0.0};
       for (std::size_t j = 1; j < st.bands.size(); ++j) edges.push_back(law.contact_radius(st.bands[j].level));
       edges.push_back(a);
       double integral = 0;
-      boost::math::quadrature::tanh_sinh<double> rule;  // Boost 1.74: integrate() is not const
-      for (std::size_t k = 0; k + 1 < edges.size(); ++k)
-        if (edges[k + 1] > edges[k])
-          integral += rule.integrate([&](double r) { return 2 * M_PI * r * engine.traction(st, r); }, edges[k],
-                                     edges[k + 1], 1e-14);
+      for (std::size_t k = 0; k + 1 < edges.size(); ++k) {
+        const double lo = edges[k], hi = edges[k + 1];
+        if (!(hi > lo)) continue;
+        const auto ring = [&](double t) {
+          const double r = hi - (hi - lo) * t * t;
+          return 2 * M_PI * r * engine.traction(st, r) * 2 * (hi - lo) * t;
+        };
+        integral += boost::math::quadrature::gauss_kronrod<double, 31>::integrate(ring, 0.0, 1.0, 8, 1e-15);
+      }
       CHECK_THAT(integral, WithinAbs(st.tangential_force, 1e-12 * f * fz));
     }
   }

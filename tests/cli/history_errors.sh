@@ -1,0 +1,42 @@
+#!/usr/bin/env bash
+# elfric history on bad path files: one line on stderr naming file, line and column; exit 2; no stdout.
+set -u
+elfric=$1
+dir=$(mktemp -d)
+trap 'rm -rf "$dir"' EXIT
+fail=0
+law=(--law hertz --param R=0.005 --body E=2.1e11,nu=0.3)
+
+expect_error() {  # name, expected stderr fragment, file content, [extra args]
+  local name=$1 fragment=$2 content=$3
+  shift 3
+  printf '%b' "$content" > "$dir/$name.csv"
+  "$elfric" history "${law[@]}" --friction "${friction:-0.3}" --path "$dir/$name.csv" "$@" > "$dir/out" 2> "$dir/err"
+  local rc=$?
+  local lines
+  lines=$(wc -l < "$dir/err")
+  if [ "$rc" -ne 2 ] || [ -s "$dir/out" ] || [ "$lines" -ne 1 ] || ! grep -qF -- "$fragment" "$dir/err"; then
+    echo "FAIL $name: rc=$rc stdout=$(wc -c < "$dir/out")B stderr=$(cat "$dir/err")"
+    fail=1
+  else
+    echo "pass $name: $(cat "$dir/err")"
+  fi
+}
+
+expect_error missing_column "must name the columns zeta and xi" 'zeta,x\n1e-6,0\n'
+expect_error not_a_number "$dir/not_a_number.csv:3: column xi = 'abc'" 'zeta,xi\n1e-6,0\n1e-6,abc\n'
+expect_error nan "$dir/nan.csv:2: column zeta = 'nan'" 'zeta,xi\nnan,0\n'
+expect_error empty "empty file" ''
+expect_error no_rows "no data rows" '# only a comment\nzeta,xi\n'
+expect_error ragged "$dir/ragged.csv:3: 1 columns" 'zeta,xi\n1e-6,0\n1e-6\n'
+expect_error force_slides "$dir/force_slides.csv:3: force control" 'Fz,Fx\n10,0\n10,4\n' --control force
+expect_error bad_control "--control = 'torque'" 'zeta,xi\n1e-6,0\n' --control torque
+expect_error bad_capacity "--capacity = 5" 'zeta,xi\n1e-6,0\n' --capacity 5
+friction=-1 expect_error bad_friction "--friction = -1" 'zeta,xi\n1e-6,0\n'
+"$elfric" history "${law[@]}" --friction 0.3 --path "$dir/does_not_exist.csv" > "$dir/out" 2> "$dir/err"
+if [ $? -ne 2 ] || ! grep -qF "cannot open" "$dir/err"; then echo "FAIL missing file"; fail=1; else echo "pass missing file"; fi
+
+# A good file with comments, from stdin, gives one row per vertex.
+rows=$(printf '# a comment\nzeta,xi\n1e-6,0\n\n1e-6,1e-7\n' | "$elfric" history "${law[@]}" --friction 0.3 --path - | wc -l)
+if [ "$rows" -ne 3 ]; then echo "FAIL stdin rows: $rows"; fail=1; else echo "pass stdin"; fi
+exit $fail
