@@ -42,10 +42,10 @@ double bed_error(int paths, std::size_t springs, std::uint64_t seed) {
 TEST_CASE("Exact engine against the spring bed on 1000 random paths; the gap shrinks with N", "[history][springbed]") {
   const double coarse = bed_error(1000, 250, 7), fine = bed_error(1000, 1000, 7);
   INFO("max |Fx - Fx_bed|/(f Fz(1)): N = 250: " << coarse << ", N = 1000: " << fine);
-  // The bed's midpoint springs misplace each slip front by up to half a cell: O(1/N).
-  CHECK(coarse < 4e-3);
-  CHECK(fine < 1e-3);
-  CHECK(fine < coarse / 2.5);
+  // Measured 1.05e-4 and 1.3e-5: the midpoint bed converges like N^-1.5 here.
+  CHECK(coarse < 2e-4);
+  CHECK(fine < 2.5e-5);
+  CHECK(fine < coarse / 4);
 }
 
 TEST_CASE("Dissipation and stored energy agree with the spring bed", "[history][springbed][energy]") {
