@@ -128,3 +128,50 @@ TEST_CASE("The paper's example: zeta* = 0.8 and eqs. (17)-(21)", "[history][pape
     CHECK_THAT(engine.slip(copy).stick_level, WithinRel(z1 + (xi2 - xi1) / (2 * f1 * k1), 1e-13));  // (20)
   }
 }
+
+TEST_CASE("Mindlin-Deresiewicz varying normal load (closed_forms.md section 7)", "[history][mindlin][varying]") {
+  const tangential_law engine(sphere, f, kappa);
+  const double fp_scale = f * sphere.force(zeta);
+  SECTION("Q and P raised together with dQ/dP = lambda < f: no slip, xi = kappa lambda zeta") {
+    dynamic_state st;
+    const double ratio = 0.2;
+    engine.step_proportional(st, sphere.force(zeta), ratio);
+    CHECK(engine.slip(st).direction == 0);
+    CHECK_THAT(st.xi, WithinRel(kappa * ratio * zeta, 1e-10));
+  }
+  SECTION("from (zeta0, Q = 0), dxi/dzeta = s: stuck below f kappa, the monotonic state above") {
+    for (double s : {0.5 * f * kappa, 2.0 * f * kappa}) {
+      dynamic_state st;
+      const double z0 = 0.5 * zeta;
+      engine.step_normal(st, z0);
+      engine.step(st, zeta, s * (zeta - z0));
+      const double expected = s < f * kappa ? s / kappa * (sphere.force(zeta) - sphere.force(z0))
+                                            : f * (sphere.force(zeta) - sphere.force(zeta - st.xi / (f * kappa)));
+      CHECK_THAT(st.tangential_force, WithinAbs(expected, 1e-13 * fp_scale));
+    }
+  }
+  SECTION("P raised at constant Q: no new slip and xi does not change") {
+    dynamic_state st;
+    const double p0 = sphere.force(zeta), q = 0.5 * f * p0;
+    engine.step_force(st, p0, 0.0);  // P first, then Q: Mindlin's partial slip
+    engine.step_force(st, p0, q);
+    const double xi0 = st.xi;
+    REQUIRE(engine.slip(st).direction == 1);
+    const auto r = engine.step_force(st, 1.7 * p0, q);
+    CHECK(r.regime == step_regime::stuck);
+    CHECK(engine.slip(st).direction == 0);  // the old slip annulus is buried under stuck material
+    CHECK_THAT(st.xi, WithinRel(xi0, 1e-12));
+  }
+  SECTION("P lowered at constant Q: xi follows the monotonic formula at the current P") {
+    dynamic_state st;
+    const double p0 = sphere.force(zeta), q = 0.3 * f * p0;
+    engine.step_force(st, p0, 0.0);
+    engine.step_force(st, p0, q);
+    for (double factor : {0.9, 0.7, 0.5}) {
+      engine.step_force(st, factor * p0, q);
+      const double p = factor * p0;
+      const double xi_monotonic = f * kappa * st.lambda * -std::expm1(2.0 / 3.0 * std::log1p(-q / (f * p)));
+      CHECK_THAT(st.xi, WithinRel(xi_monotonic, 1e-10));
+    }
+  }
+}
