@@ -1,0 +1,59 @@
+// The hot path does not allocate: a counting global operator new around engine steps.
+// Own executable, since replacing operator new affects every test linked with it.
+#include <atomic>
+#include <cstdlib>
+#include <new>
+#include <random>
+
+#include <catch2/catch.hpp>
+
+#include <elfric/history/tangential_law.hpp>
+#include <elfric/laws/hertz.hpp>
+#include <elfric/laws/power_law.hpp>
+
+#include "history_paths.hpp"
+
+namespace {
+std::atomic<long> allocations{0};
+}
+void* operator new(std::size_t n) {
+  ++allocations;
+  if (void* p = std::malloc(n ? n : 1)) return p;
+  throw std::bad_alloc();
+}
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+
+using namespace elfric;
+
+template <class State, class Law>
+long allocations_over_path(const Law& law, State& st, int repeats) {
+  const tangential_law engine(law, 0.3, 1.5);
+  std::mt19937_64 rng(4);
+  const auto path = elfric::testing::random_path(rng, 200, 0.3, 1.5);  // allocated before counting
+  for (const auto& v : path) engine.step(st, v.zeta, v.xi);            // warm-up
+  const long before = allocations.load();
+  for (int r = 0; r < repeats; ++r)
+    for (const auto& v : path) engine.step(st, v.zeta, v.xi);
+  return allocations.load() - before;
+}
+
+TEST_CASE("Fixed-capacity steps never allocate", "[history][alloc]") {
+  fixed_state<16> a;
+  fixed_state<4> b;
+  CHECK(allocations_over_path(hertz_law(1.0, 1.0), a, 20) == 0);
+  CHECK(allocations_over_path(power_law(1.0, 1.0, 1.5), b, 20) == 0);
+}
+
+TEST_CASE("Dynamic steps do not allocate once the stack has grown", "[history][alloc]") {
+  dynamic_state st;
+  CHECK(allocations_over_path(hertz_law(1.0, 1.0), st, 20) == 0);
+}
+
+TEST_CASE("The allocation counter counts (control)", "[history][alloc]") {
+  const long before = allocations.load();
+  dynamic_state fresh;
+  const tangential_law engine(hertz_law(1.0, 1.0), 0.3, 1.5);
+  engine.step(fresh, 0.5, 0.0);  // the first band of a dynamic stack is an allocation
+  CHECK(allocations.load() - before > 0);
+}
