@@ -31,6 +31,7 @@ struct contact_state {
   /// λ − (top band's level), kept exactly: a slip front ξ/(fκ) below λ is resolved to
   /// its own precision, not to an ulp of λ (micro-slip, Mindlin's small-amplitude limit).
   double top_width = 0;
+  double top_span = 0;  ///< F(λ) − F(top band's level): F_x needs no law evaluation
   Storage bands{};
 };
 

@@ -171,7 +171,7 @@ class tangential_law {
     for (std::size_t j = st.bands.size(); j-- > 0;) {
       const band& b = st.bands[j];
       const bool top = j + 1 == st.bands.size();
-      const double span = top ? force_drop(law_, upper, st.top_width) : b.force_span;
+      const double span = top ? st.top_span : b.force_span;
       const double width = top ? st.top_width : upper - b.level;
       const double tail = force_integral(law_, upper) - force_integral(law_, b.level) - width * law_.force(b.level);
       energy += b.weight * u_upper * span + kappa_ * b.weight * b.weight * tail;
@@ -190,7 +190,7 @@ class tangential_law {
     if (track_) st.dissipation += segment_dissipation(st, lambda1, dxi);
     if (!(lambda1 > 0)) {
       st.bands.clear();
-      st.top_width = 0;
+      st.top_width = st.top_span = 0;
       st.lambda = lambda1;
       st.xi = xi1;
       st.tangential_force = 0;
@@ -217,10 +217,11 @@ class tangential_law {
       st.bands.clear();
       st.bands.push_back({0, 0, 0, 0});
       st.top_width = st.lambda;
+      st.top_span = law_.force(st.lambda);
       result = {step_regime::gross_slip, rest};
     }
     const band& top = st.bands.back();
-    st.tangential_force = top.force_below + top.weight * force_drop(law_, st.lambda, st.top_width);
+    st.tangential_force = top.force_below + top.weight * st.top_span;
     check_invariants(st);
     return result;
   }
@@ -231,35 +232,39 @@ class tangential_law {
   template <class S>
   void add_band(contact_state<S>& st, double weight, double width) const noexcept {
     auto& bands = st.bands;
+    const double span_new = force_drop(law_, st.lambda + width, width);  // the one law evaluation
     if (bands.empty()) {
       bands.push_back({0, weight, 0, 0});
       st.top_width = width;
+      st.top_span = span_new;
       return;
     }
     band& top = bands.back();
     if (top.weight == weight) {  // the top band simply extends
       st.top_width += width;
+      st.top_span += span_new;
       return;
     }
-    top.force_span = force_drop(law_, st.lambda, st.top_width);
+    top.force_span = st.top_span;
     if (delta_ > 0 && std::abs(top.weight - weight) <= delta_ * f_ && std::abs(weight) < f_) {
-      const double span_new = force_drop(law_, st.lambda + width, width);
       st.error_bound += merge_bound(top.weight, top.force_span, weight, span_new);
       top.weight = merged_weight(top.weight, top.force_span, weight, span_new);
       st.top_width += width;
+      st.top_span += span_new;
       return;
     }
-    push_top(st, st.lambda, weight, width);
+    push_top(st, st.lambda, weight, width, span_new);
   }
 
   /// Pushes the top band [level, level + width) above the (finalised) current top.
   template <class S>
-  void push_top(contact_state<S>& st, double level, double weight, double width) const noexcept {
+  void push_top(contact_state<S>& st, double level, double weight, double width, double span) const noexcept {
     auto& bands = st.bands;
     if (bands.full()) merge_cheapest(st);
     const band& below = bands.back();
     bands.push_back({level, weight, 0, below.force_below + below.weight * below.force_span});
     st.top_width = width;
+    st.top_span = span;
   }
 
   /// Merging keeps F_x now (span-weighted weight); the bound Σ|Δw_j|·span_j holds for every
@@ -296,6 +301,7 @@ class tangential_law {
     if (bands.back().level < lambda1) {  // within the top band: its width shrinks by the fall
       const double fall = st.lambda - lambda1;
       st.top_width -= fall;
+      st.top_span = force_drop(law_, lambda1, st.top_width);
       return kappa_ * bands.back().weight * fall;
     }
     double carried = kappa_ * bands.back().weight * st.top_width, upper = bands.back().level;
@@ -306,6 +312,7 @@ class tangential_law {
       bands.pop_back();
     }
     st.top_width = lambda1 - bands.back().level;
+    st.top_span = force_drop(law_, lambda1, st.top_width);
     return carried + kappa_ * bands.back().weight * (upper - lambda1);
   }
 
@@ -315,27 +322,31 @@ class tangential_law {
   double overwrite(contact_state<S>& st, double rest) const noexcept {
     auto& bands = st.bands;
     const double s = rest > 0 ? 1.0 : -1.0;
-    double remaining = std::abs(rest), upper = st.lambda, above = 0;  // above: width popped so far
+    // above, above_span: width and force span popped so far
+    double remaining = std::abs(rest), upper = st.lambda, above = 0, above_span = 0;
     for (bool top_band = true; !bands.empty(); top_band = false) {
       band& t = bands.back();
       const double room = kappa_ * (f_ - s * t.weight);
       const double extent = top_band ? st.top_width : upper - t.level;
+      const double span = top_band ? st.top_span : t.force_span;
       if (room * extent > remaining) {
         const double depth = remaining / room;  // of the new front below `upper`
         if (depth < extent) {
-          const double span = top_band ? force_drop(law_, st.lambda, st.top_width) : t.force_span;
-          t.force_span = span - force_drop(law_, upper, depth);
-          push_top(st, upper - depth, s * f_, above + depth);
+          const double rewritten = force_drop(law_, upper, depth);
+          t.force_span = span - rewritten;
+          push_top(st, upper - depth, s * f_, above + depth, above_span + rewritten);
           return 0;
         }
       }
       remaining = std::max(0.0, remaining - room * extent);
       above += extent;
+      above_span += span;
       upper = t.level;
       bands.pop_back();
     }
     bands.push_back({0, s * f_, 0, 0});
     st.top_width = st.lambda;
+    st.top_span = law_.force(st.lambda);
     return remaining;
   }
 
@@ -353,8 +364,7 @@ class tangential_law {
       const double s = w > 0 ? 1.0 : -1.0;
       const double left = target - (st.tangential_force + s * f_ * span);
       if (bands.empty()) throw model_error("force control: the target tangential force is beyond sliding");
-      return kappa_ * s * f_ * width +
-             slip_for_force(st, bands.size(), lambda0, st.top_width, force_drop(law_, lambda0, st.top_width), left);
+      return kappa_ * s * f_ * width + slip_for_force(st, bands.size(), lambda0, st.top_width, st.top_span, left);
     }
     std::size_t j = bands.size();
     double carried, extent;
@@ -547,6 +557,8 @@ class tangential_law {
     }
     const double drift = std::abs(bands.back().level + st.top_width - st.lambda);
     if (!(st.top_width > 0) || drift > 1e-12 * st.lambda) fail("the top band's width matches its level", bands.size() - 1);
+    const double span_drift = std::abs(st.top_span - force_drop(law_, st.lambda, st.top_width));
+    if (span_drift > 1e-12 * law_.force(st.lambda)) fail("the top band's cached force span", bands.size() - 1);
 #endif
   }
 
