@@ -300,6 +300,7 @@ class tangential_law {
     auto& bands = st.bands;
     if (bands.back().level < lambda1) {  // within the top band: its width shrinks by the fall
       const double fall = st.lambda - lambda1;
+      if (fall == 0) return 0;  // a pure tangential step: nothing to cut
       st.top_width -= fall;
       st.top_span = force_drop(law_, lambda1, st.top_width);
       return kappa_ * bands.back().weight * fall;
