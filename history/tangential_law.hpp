@@ -203,6 +203,7 @@ class tangential_law {
       const double limit = f_ * kappa_ * width;
       const double w = std::abs(dxi) <= limit ? dxi / (kappa_ * width) : std::copysign(f_, dxi);
       rest = std::abs(dxi) <= limit ? 0.0 : dxi - std::copysign(limit, dxi);
+      st.lambda = lambda0;  // after a separation λ may be stored negative; contact restarts at 0
       add_band(st, w, width);
     } else {
       rest = dxi + cut(st, lambda1);

@@ -126,3 +126,15 @@ TEST_CASE("The fixed-capacity error budget bounds the difference from the exact 
   }
   CHECK(largest_bound > 0);  // the capacity was reached, so the bound was exercised
 }
+
+TEST_CASE("Separation to negative zeta, then contact again, starts from a virgin memory", "[history][extremes]") {
+  const tangential_law engine(law, 0.3, kappa);
+  dynamic_state apart, fresh;
+  engine.step(apart, 0.5, 0.1);
+  CHECK(engine.step(apart, -0.2, 0.1).regime == step_regime::separated);
+  CHECK(apart.tangential_force == 0);
+  engine.step(apart, 0.5, 0.2);  // the same increment as the fresh contact's first step
+  engine.step(fresh, 0.5, 0.1);
+  CHECK_THAT(apart.tangential_force, WithinRel(fresh.tangential_force, 1e-15));
+  CHECK_THAT(apart.top_span, WithinRel(fresh.top_span, 1e-15));
+}
