@@ -11,7 +11,10 @@ endif()
 
 option(ELFRIC_BUILD_TESTS "Build the test suite" ON)
 option(ELFRIC_BUILD_CLI "Build the elfric command-line tool" ON)
-option(ELFRIC_BUILD_BENCH "Build elfric-bench (needs Google Benchmark)" OFF)
+option(ELFRIC_BUILD_EXAMPLES "Build the documentation examples (docs/examples)" ON)
+# elfric-bench is built by default when Google Benchmark (Debian libbenchmark-dev) is found.
+find_package(benchmark QUIET)
+option(ELFRIC_BUILD_BENCH "Build elfric-bench (needs Google Benchmark)" ${benchmark_FOUND})
 option(ELFRIC_SANITIZE "Build with -fsanitize=address,undefined" OFF)
 option(ELFRIC_CHECKED "Check engine invariants at every step (debug aid)" OFF)
 
@@ -42,7 +45,13 @@ add_library(elfric
   models/material.cpp
   models/law_registry.cpp
   models/parse.cpp
-  models/sphere_scene.cpp)
+  models/sphere_scene.cpp
+  models/table_file.cpp
+  laws/tabulated.cpp
+  models/path_file.cpp
+  tables/atomic_file.cpp
+  tables/table_format.cpp
+  tables/verify.cpp)
 add_library(elfric::elfric ALIAS elfric)
 target_sources(elfric PUBLIC FILE_SET HEADERS BASE_DIRS ${PROJECT_SOURCE_DIR} FILES ${ELFRIC_HEADERS})
 target_include_directories(elfric PUBLIC
@@ -77,6 +86,12 @@ if(ELFRIC_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
-if(ELFRIC_BUILD_BENCH)
+if(ELFRIC_BUILD_EXAMPLES)
+  add_subdirectory(docs/examples)
+endif()
+if(ELFRIC_BUILD_BENCH AND NOT benchmark_FOUND)
+  message(STATUS "elfric-bench skipped: Google Benchmark not found (apt install libbenchmark-dev)")
+elseif(ELFRIC_BUILD_BENCH)
+  find_package(Threads REQUIRED)
   add_subdirectory(bench)
 endif()

@@ -8,6 +8,7 @@
 #include <elfric/models/path_file.hpp>
 
 #include "common.hpp"
+#include "plot.hpp"
 
 namespace elfric::cli {
 
@@ -16,7 +17,7 @@ struct history_options_cli {
   law_options law;
   double friction = -1;
   std::optional<double> kappa;
-  std::string path, control = "displacement";
+  std::string path, control = "displacement", plot;
   double merge_tolerance = 0;
   int capacity = 0;
 };
@@ -39,10 +40,19 @@ double kappa_for(const Law& law, const std::optional<contact_pair>& pair, const 
   throw input_error(fmt::format("--kappa is required for law {} (no --body to derive it from)", law.name()));
 }
 
+/// The CSV and, for --plot, the loop F_x against ξ (or against F_z for laws without ξ).
+struct path_output {
+  std::string csv;
+  plot_series loop;
+  bool has_xi;
+};
+
 template <class State, class Law>
-std::string run_path(const tangential_law<Law>& engine, const load_path& path) {
+path_output run_path(const tangential_law<Law>& engine, const load_path& path) {
   constexpr bool has_xi = Law::has_finite_approach;
-  std::string out = "zeta,xi,Fz,Fx,stick,dissipation,bands,regime,error_bound\n";
+  path_output result{"", {"Fx", {}, {}, "linespoints lw 2 pt 7 ps 0.4"}, has_xi};
+  std::string& out = result.csv;
+  out = "zeta,xi,Fz,Fx,stick,dissipation,bands,regime,error_bound\n";
   State st;
   for (const auto& v : path.vertices) {
     step_result r;
@@ -62,12 +72,14 @@ std::string run_path(const tangential_law<Law>& engine, const load_path& path) {
                        has_xi ? fmt::format("{:.17g}", st.xi) : "", engine.normal_force(st), st.tangential_force,
                        stick, has_xi ? fmt::format("{:.17g}", st.dissipation) : "", st.bands.size(),
                        regime_name(r.regime), st.error_bound);
+    result.loop.x.push_back(has_xi ? st.xi : engine.normal_force(st));
+    result.loop.y.push_back(st.tangential_force);
   }
-  return out;
+  return result;
 }
 
 template <class Law>
-std::string run_with_capacity(const tangential_law<Law>& engine, const load_path& path, int capacity) {
+path_output run_with_capacity(const tangential_law<Law>& engine, const load_path& path, int capacity) {
   switch (capacity) {
     case 0: return run_path<dynamic_state>(engine, path);
     case 4: return run_path<fixed_state<4>>(engine, path);
@@ -99,7 +111,11 @@ std::string run_history(const history_options_cli& o) {
         const tangential_law<L> engine(l, o.friction, kappa_for(l, pair, o.kappa),
                                        history_options{o.merge_tolerance, true});
         const load_path path = read_load_path(o.path, control);  // after validating the options
-        return run_with_capacity(engine, path, o.capacity);
+        path_output result = run_with_capacity(engine, path, o.capacity);
+        if (!o.plot.empty())  // before any output: a failed plot leaves stdout empty
+          render_plot(o.plot, {"Tangential force along the path", result.has_xi ? "xi" : "Fz", "Fx",
+                               {std::move(result.loop)}, ""});
+        return result.csv;
       },
       law);
 }
@@ -123,6 +139,7 @@ void add_history_command(CLI::App& root, command& selected) {
   sub->add_option("--control", opts->control, "displacement (default) or force");
   sub->add_option("--merge-tolerance", opts->merge_tolerance, "merge bands whose weights differ by <= delta*f");
   sub->add_option("--capacity", opts->capacity, "fixed memory of 4, 8, 16, 32 or 64 bands (default 0: exact)");
+  sub->add_option("--plot", opts->plot, "also render the hysteresis loop Fx(xi) to FILE.svg or FILE.png (gnuplot)");
   sub->footer(law_list_help());
   sub->callback([opts, &selected] { selected = [opts] { return run_guarded([&] { return run_history(*opts); }); }; });
 }

@@ -7,13 +7,14 @@
 #include <elfric/models/parse.hpp>
 
 #include "common.hpp"
+#include "plot.hpp"
 
 namespace elfric::cli {
 
 namespace {
 struct normal_options {
   law_options law;
-  std::string zeta, force;
+  std::string zeta, force, plot;
 };
 
 std::string run_normal(const normal_options& o) {
@@ -28,12 +29,18 @@ std::string run_normal(const normal_options& o) {
           throw input_error(fmt::format(
               "--zeta: law {} has no finite approach; use --force (or a reference depth)", l.name()));
         std::string out = "zeta,Fz,a,stiffness\n";
+        plot_series curve{std::string(l.name()), {}, {}, "linespoints lw 2 pt 7 ps 0.6"};
         for (double v : values) {
           if (by_force && v < 0) throw input_error(fmt::format("--force = {} must be >= 0", v));
           const double z = by_force ? approach(l, v) : v;
-          out += fmt::format("{:.17g},{:.17g},{:.17g},{:.17g}\n", z, l.force(z), l.contact_radius(z),
+          // 2D half-plane laws have no approach: their load parameter is the half-width,
+          // printed in column a, and the zeta column stays empty.
+          const std::string zeta_text = L::has_finite_approach ? fmt::format("{:.17g}", z) : std::string();
+          out += fmt::format("{},{:.17g},{:.17g},{:.17g}\n", zeta_text, l.force(z), l.contact_radius(z),
                              l.stiffness(z));
+          curve.x.push_back(z), curve.y.push_back(l.force(z));
         }
+        if (!o.plot.empty()) render_plot(o.plot, {"Normal law F_z(zeta)", "zeta", "F_z", {curve}, ""});
         return out;
       },
       law);
@@ -48,6 +55,7 @@ void add_normal_command(CLI::App& root, command& selected) {
   add_law_options(*sub, opts->law);
   sub->add_option("--zeta", opts->zeta, "approaches z1,z2,... (the law's load parameter)");
   sub->add_option("--force", opts->force, "normal forces F1,F2,...: the law is inverted");
+  sub->add_option("--plot", opts->plot, "also render F_z(zeta) to FILE.svg or FILE.png (gnuplot)");
   sub->footer(law_list_help());
   sub->callback([opts, &selected] { selected = [opts] { return run_guarded([&] { return run_normal(*opts); }); }; });
 }

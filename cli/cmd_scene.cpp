@@ -1,4 +1,5 @@
 // elfric scene (and elfric with no arguments): two equal steel spheres, normal law and Cattaneo–Mindlin loading.
+#include <cmath>
 #include <memory>
 
 #include <fmt/format.h>
@@ -6,6 +7,7 @@
 #include <elfric/models/sphere_scene.hpp>
 
 #include "common.hpp"
+#include "plot.hpp"
 
 namespace elfric::cli {
 
@@ -28,6 +30,16 @@ std::string run_scene(const sphere_scene& scene) {
   for (const auto& row : r.loading)
     out += fmt::format("{:.6e},{:.6e},{:.6f},{:.6f}\n", row.xi, row.tangential_force, row.force_ratio,
                        row.stick_ratio);
+  out += fmt::format(
+      "\n# fretting cycle at constant Fz = {:.6e} N (history engine, force control): 0 -> +Q* -> -Q* -> +Q*, "
+      "Q* = {:.6e} N\n",
+      r.loading_normal_force, r.fretting_amplitude);
+  out += "xi [m],Fx [N],dissipation [J]\n";
+  for (const auto& row : r.fretting)
+    out += fmt::format("{:.6e},{:.6e},{:.6e}\n", row.xi, row.tangential_force, row.dissipation);
+  out += fmt::format("# energy dissipated per cycle: {:.10e} J; Mindlin-Deresiewicz: {:.10e} J; relative difference {:.1e}\n",
+                     r.cycle_energy, r.mindlin_energy, std::abs(r.cycle_energy / r.mindlin_energy - 1));
+  out += scene_plots_report(scene);  // last: the plots of what was printed above
   return out;
 }
 }  // namespace

@@ -59,9 +59,12 @@ any_law make_law(const law_options& opts, const std::optional<contact_pair>& pai
     throw input_error(fmt::format("--body is missing (law {} needs E and nu)", opts.law));
   if (!info.needs_bodies && pair)
     throw input_error(fmt::format("--body is not used by law {}", opts.law));
-  std::optional<double> modulus;
-  if (pair) modulus = pair->effective_modulus();
-  return elfric::make_law(opts.law, params, modulus);
+  std::optional<double> modulus, lateral;
+  if (pair) {
+    modulus = pair->effective_modulus();
+    lateral = pair->plane_strain_lateral_compliance();
+  }
+  return elfric::make_law(opts.law, params, modulus, lateral);
 }
 
 int run_guarded(const std::function<std::string()>& body) {

@@ -41,6 +41,10 @@ namespace elfric::cli {
 using command = std::function<int()>;
 void add_normal_command(CLI::App& root, command& selected);
 void add_scene_command(CLI::App& root, command& selected);
+void add_table_command(CLI::App& root, command& selected);
+void add_verify_command(CLI::App& root, command& selected);
+void add_traction_command(CLI::App& root, command& selected);
+void add_history_command(CLI::App& root, command& selected);
 /// The main job: the default scene with its default parameters.
 command default_scene();
 }  // namespace elfric::cli

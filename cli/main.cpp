@@ -13,6 +13,10 @@ int main(int argc, char** argv) {
   command selected;
   add_normal_command(app, selected);
   add_scene_command(app, selected);
+  add_table_command(app, selected);
+  add_verify_command(app, selected);
+  add_traction_command(app, selected);
+  add_history_command(app, selected);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

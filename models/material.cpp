@@ -23,11 +23,12 @@ namespace {
 // Per-body compliances: normal (1−ν)/(2G) = (1−ν²)/E, tangential (2−ν)/G, and the
 // Dundurs numerators (1−ν)/G and (1−2ν)/(2G).
 struct compliances {
-  double normal, tangential, dundurs_a, dundurs_b;
+  double normal, tangential, dundurs_a, dundurs_b, lateral;
 };
 compliances of(const material& m) {
   const double g = m.shear_modulus(), nu = m.poisson_ratio();
-  return {(1 - nu) / (2 * g), (2 - nu) / g, (1 - nu) / g, (1 - 2 * nu) / (2 * g)};
+  return {(1 - nu) / (2 * g), (2 - nu) / g, (1 - nu) / g, (1 - 2 * nu) / (2 * g),
+          nu * (1 + nu) / m.youngs_modulus()};
 }
 }  // namespace
 
@@ -35,14 +36,14 @@ contact_pair contact_pair::dissimilar(const material& body1, const material& bod
   const auto c1 = of(body1), c2 = of(body2);
   const double sum = c1.dundurs_a + c2.dundurs_a;
   return {1 / (c1.normal + c2.normal), 1 / (c1.tangential + c2.tangential),
-          (c1.dundurs_a - c2.dundurs_a) / sum, (c1.dundurs_b - c2.dundurs_b) / sum};
+          (c1.dundurs_a - c2.dundurs_a) / sum, (c1.dundurs_b - c2.dundurs_b) / sum, c1.lateral + c2.lateral};
 }
 
 contact_pair contact_pair::equal(const material& body) { return dissimilar(body, body); }
 
 contact_pair contact_pair::rigid(const material& body) {
   const auto c = of(body);
-  return {1 / c.normal, 1 / c.tangential, 1.0, c.dundurs_b / c.dundurs_a};
+  return {1 / c.normal, 1 / c.tangential, 1.0, c.dundurs_b / c.dundurs_a, c.lateral};
 }
 
 contact_pair contact_pair::with_compliance_ratio(double kappa) const {

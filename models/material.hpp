@@ -44,11 +44,14 @@ class contact_pair {
   [[nodiscard]] contact_pair with_compliance_ratio(double kappa) const;
   /// The equal, incompressible (ν = 0.5) pair with the same E*: G = E*/2.
   [[nodiscard]] double equivalent_similar_shear_modulus() const noexcept { return e_star_ / 2; }
+  /// χ = Σ νᵢ(1 + νᵢ)/Eᵢ: with 1/E* the plane-strain constants of the approach relative to
+  /// a reference depth (closed_forms.md §3b; laws/reference_depth.hpp).
+  [[nodiscard]] double plane_strain_lateral_compliance() const noexcept { return lateral_; }
 
  private:
-  contact_pair(double e_star, double g_star, double alpha, double beta)
-      : e_star_(e_star), g_star_(g_star), alpha_(alpha), beta_(beta) {}
-  double e_star_, g_star_, alpha_, beta_;
+  contact_pair(double e_star, double g_star, double alpha, double beta, double lateral)
+      : e_star_(e_star), g_star_(g_star), alpha_(alpha), beta_(beta), lateral_(lateral) {}
+  double e_star_, g_star_, alpha_, beta_, lateral_;
   std::optional<double> kappa_override_;
 };
 

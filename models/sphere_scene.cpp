@@ -1,5 +1,8 @@
 #include <elfric/models/sphere_scene.hpp>
 
+#include <cmath>
+
+#include <elfric/history/tangential_law.hpp>
 #include <elfric/laws/errors.hpp>
 #include <elfric/laws/hertz.hpp>
 #include <elfric/laws/law_access.hpp>
@@ -34,6 +37,29 @@ sphere_scene_report sphere_scene::run() const {
     r.loading.push_back({xi, fx, fx / (friction * r.loading_normal_force),
                          law.contact_radius(zeta_star) / law.contact_radius(approach)});
   }
+  // Fretting cycle at the loading approach's normal force; the first loading is not part of the cycle.
+  const double fz = r.loading_normal_force, q_star = fretting_ratio * friction * fz;
+  if (!(fretting_ratio > 0 && fretting_ratio < 1))
+    throw invalid_parameter("sphere scene", "fretting ratio Q*/(f Fz)", fretting_ratio, "in (0, 1)");
+  const tangential_law engine(law, friction, kappa);
+  dynamic_state st;
+  engine.step_force(st, fz, 0.0);
+  const auto branch = [&](double from, double to) {
+    for (int i = 1; i <= fretting_rows; ++i) {
+      engine.step_force(st, fz, from + (to - from) * i / fretting_rows);
+      r.fretting.push_back({st.xi, st.tangential_force, st.dissipation});
+    }
+  };
+  r.fretting_amplitude = q_star;
+  branch(0.0, q_star);
+  const double before = st.dissipation;
+  branch(q_star, -q_star);
+  branch(-q_star, q_star);
+  r.cycle_energy = st.dissipation - before;
+  // Mindlin & Deresiewicz 1953 (closed_forms.md §7): W = (9f²P²/(10 a G*))[1 − (1−q)^{5/3} − (5q/6)(1 + (1−q)^{2/3})].
+  const double q = fretting_ratio, a = law.contact_radius(approach);
+  r.mindlin_energy = 9 * friction * friction * fz * fz / (10 * a * pair.effective_shear_modulus()) *
+                     (1 - std::pow(1 - q, 5.0 / 3.0) - 5 * q / 6 * (1 + std::pow(1 - q, 2.0 / 3.0)));
   return r;
 }
 

@@ -15,6 +15,14 @@ struct sphere_scene_report {
     double xi, tangential_force, force_ratio, stick_ratio;
   };
   std::vector<loading_row> loading;
+  /// Fretting at constant normal force: load to +Q*, unload to −Q*, reload to +Q*, by the
+  /// history engine under force control; its dissipated energy against Mindlin's formula.
+  double fretting_amplitude;  ///< Q*
+  struct fretting_row {
+    double xi, tangential_force, dissipation;
+  };
+  std::vector<fretting_row> fretting;
+  double cycle_energy, mindlin_energy;
 };
 
 /// Two equal spheres of radius R each (relative radius R/2), E, ν, friction f; the
@@ -27,6 +35,8 @@ struct sphere_scene {
   double approach = 5e-6;           // m
   int normal_rows = 10;
   int loading_rows = 11;
+  double fretting_ratio = 0.6;      // Q*/(f F_z)
+  int fretting_rows = 8;            // per branch
 
   [[nodiscard]] sphere_scene_report run() const;
 };

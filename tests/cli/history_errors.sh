@@ -39,4 +39,14 @@ if [ $? -ne 2 ] || ! grep -qF "cannot open" "$dir/err"; then echo "FAIL missing 
 # A good file with comments, from stdin, gives one row per vertex.
 rows=$(printf '# a comment\nzeta,xi\n1e-6,0\n\n1e-6,1e-7\n' | "$elfric" history "${law[@]}" --friction 0.3 --path - | wc -l)
 if [ "$rows" -ne 3 ]; then echo "FAIL stdin rows: $rows"; fail=1; else echo "pass stdin"; fi
+expect_error bad_plot "plot.txt" 'zeta,xi\n1e-6,0\n' --plot "$dir/plot.txt"
+
+# --plot renders the loop through gnuplot (a PNG file with the PNG signature) and still prints the CSV.
+printf 'zeta,xi\n1e-6,0\n1e-6,1e-7\n1e-6,-1e-7\n' > "$dir/loop.csv"
+rows=$("$elfric" history "${law[@]}" --friction 0.3 --path "$dir/loop.csv" --plot "$dir/loop.png" | wc -l)
+if [ "$rows" -ne 4 ] || [ "$(head -c 4 "$dir/loop.png" | tail -c 3)" != "PNG" ]; then
+  echo "FAIL --plot: rows=$rows"; fail=1
+else
+  echo "pass --plot"
+fi
 exit $fail

@@ -1,0 +1,13 @@
+# elfric-bench: Google Benchmark (Debian libbenchmark-dev) timing of the history engine against DEM practice (issue 7).
+add_executable(elfric_bench main.cpp)
+set_target_properties(elfric_bench PROPERTIES OUTPUT_NAME elfric-bench)
+target_link_libraries(elfric_bench PRIVATE elfric::elfric benchmark::benchmark Threads::Threads)
+target_compile_options(elfric_bench PRIVATE ${ELFRIC_WARNINGS})
+
+# Smoke run (< 5 s): every method of issue 7 must be in the JSON with finite numbers. Not a timing assertion.
+if(ELFRIC_BUILD_TESTS)
+  add_test(NAME elfric_bench_smoke
+           COMMAND ${CMAKE_COMMAND} -DBENCH=$<TARGET_FILE:elfric_bench> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/smoke.json
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/check_smoke.cmake)
+  set_tests_properties(elfric_bench_smoke PROPERTIES TIMEOUT 60 LABELS bench)
+endif()

@@ -1,0 +1,175 @@
+// The measured loop of a DEM host: many contacts, each on its own path, all stepped once per time step.
+#pragma once
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstddef>
+#include <memory>
+#include <vector>
+
+#include <benchmark/benchmark.h>
+
+#include "methods.hpp"
+#include "paths.hpp"
+
+namespace elfric::bench {
+
+/// Contact c follows lap c mod P of the path set from offset ((c / P)·977) mod L, so that
+/// neighbouring contacts are at unrelated points of their paths; the laps are closed, so
+/// time wraps round. One benchmark iteration is one time step of every contact: ns per
+/// contact-step is the iteration time over the contact count. The state array (contacts ×
+/// state size, megabytes for the engine) and the path array (P·L·16 bytes) are not cache-hot.
+template <class Method>
+class contact_array {
+ public:
+  contact_array(std::shared_ptr<const Method> method, const path_set& paths, std::size_t contacts)
+      : method_(std::move(method)), mask_(paths.length - 1) {
+    const std::size_t p = paths.variants.size();
+    for (std::size_t c = 0; c < contacts; ++c) {
+      lap_.push_back(paths.variants[c % p].data());
+      offset_.push_back(((c / p) * 977) & mask_);
+    }
+  }
+  [[nodiscard]] std::size_t contacts() const noexcept { return lap_.size(); }
+
+  /// One time step of every contact; returns a checksum so the work cannot be elided.
+  double step_all() {
+    ensure_states();
+    double sum = 0;
+    for (std::size_t c = 0; c < lap_.size(); ++c) {
+      const force_pair r = method_->step(states_[c], lap_[c][(time_ + offset_[c]) & mask_]);
+      sum += r.fz + r.fx;
+    }
+    ++time_;
+    return sum;
+  }
+
+  /// For valgrind --tool=callgrind --toggle-collect='*contact_array*profile*': `steps` time steps, nothing else.
+  [[gnu::noinline]] double profile(std::size_t steps) {
+    ensure_states();
+    double sum = 0;
+    for (std::size_t i = 0; i < steps; ++i) sum += step_all();
+    return sum;
+  }
+
+  /// Google Benchmark body. The first call builds the states and warms them up (at most a
+  /// lap, at most ~50 ms), so that stacks and vectors are in their steady state; later calls continue.
+  void run(benchmark::State& st) {
+    warm_up();
+    for (auto _ : st) benchmark::DoNotOptimize(step_all());
+  }
+  void warm_up() {
+    if (warm_) return;
+    const auto start = std::chrono::steady_clock::now();
+    for (std::size_t i = 0; i <= mask_; ++i) {
+      benchmark::DoNotOptimize(step_all());
+      if (std::chrono::steady_clock::now() - start > std::chrono::milliseconds(50)) break;
+    }
+    warm_ = true;
+  }
+
+ private:
+  void ensure_states() {
+    if (states_.empty())
+      for (std::size_t c = 0; c < lap_.size(); ++c) states_.push_back(method_->make_state());
+  }
+
+  std::shared_ptr<const Method> method_;
+  std::size_t mask_;
+  std::vector<const sample*> lap_;
+  std::vector<std::size_t> offset_;
+  std::vector<typename Method::state> states_;
+  std::size_t time_ = 0;
+  bool warm_ = false;
+};
+
+/// Scaling with path length: one iteration runs every contact through one whole lap from a
+/// fresh contact (the separation step at the start clears the memory but keeps vector capacity).
+template <class Method>
+class lap_runner {
+ public:
+  lap_runner(std::shared_ptr<const Method> method, const path_set& paths, std::size_t contacts)
+      : method_(std::move(method)), paths_(&paths), contacts_(contacts) {}
+  [[nodiscard]] std::size_t steps_per_iteration() const noexcept { return contacts_ * paths_->length; }
+
+  void run(benchmark::State& st) {
+    if (states_.empty())
+      for (std::size_t c = 0; c < contacts_; ++c) states_.push_back(method_->make_state());
+    for (auto _ : st) benchmark::DoNotOptimize(lap());
+  }
+  /// Peak bytes per contact over one lap (untimed).
+  std::size_t peak_bytes() const {
+    std::size_t peak = 0;
+    for (const auto& lap : paths_->variants) {
+      auto s = method_->make_state();
+      for (const sample& p : lap) {
+        method_->step(s, p);
+        peak = std::max(peak, Method::bytes(s));
+      }
+    }
+    return peak;
+  }
+
+ private:
+  double lap() {
+    double sum = 0;
+    const auto& laps = paths_->variants;
+    for (std::size_t c = 0; c < contacts_; ++c) {
+      auto& s = states_[c];
+      method_->step(s, {0.0, 0.0});
+      for (const sample& p : laps[c % laps.size()]) sum += method_->step(s, p).fx;
+    }
+    return sum;
+  }
+
+  std::shared_ptr<const Method> method_;
+  const path_set* paths_;
+  std::size_t contacts_;
+  std::vector<typename Method::state> states_;
+};
+
+/// Accuracy on every lap of a path set from a fresh contact, against the exact engine's F_x
+/// (`reference[v][i]`): max |F_x − F_x,exact| / (f F_z) over the points in contact, and the peak bytes.
+struct accuracy {
+  double max_error = 0;
+  double max_error_vs_peak = 0;  ///< max |F_x − F_x,exact| / (f·max F_z of the lap): the error a host feels
+  std::size_t peak_bytes = 0;
+};
+
+struct reference_forces {
+  std::vector<std::vector<force_pair>> laps;
+};
+
+template <class Method>
+reference_forces record(const Method& method, const path_set& paths) {
+  reference_forces ref;
+  for (const auto& lap : paths.variants) {
+    auto s = method.make_state();
+    auto& out = ref.laps.emplace_back();
+    for (const sample& p : lap) out.push_back(method.step(s, p));
+  }
+  return ref;
+}
+
+template <class Method>
+accuracy measure_accuracy(const Method& method, const path_set& paths, const reference_forces& ref, double f) {
+  accuracy acc;
+  for (std::size_t v = 0; v < paths.variants.size(); ++v) {
+    auto s = method.make_state();
+    const auto& lap = paths.variants[v];
+    double worst = 0, peak_fz = 0;
+    for (std::size_t i = 0; i < lap.size(); ++i) {
+      const force_pair r = method.step(s, lap[i]);
+      const force_pair exact = ref.laps[v][i];
+      if (exact.fz > 0) acc.max_error = std::max(acc.max_error, std::abs(r.fx - exact.fx) / (f * exact.fz));
+      if (!std::isfinite(r.fx)) acc.max_error = INFINITY;
+      worst = std::max(worst, std::abs(r.fx - exact.fx));
+      peak_fz = std::max(peak_fz, exact.fz);
+      acc.peak_bytes = std::max(acc.peak_bytes, Method::bytes(s));
+    }
+    acc.max_error_vs_peak = std::max(acc.max_error_vs_peak, worst / (f * peak_fz));
+  }
+  return acc;
+}
+
+}  // namespace elfric::bench

@@ -1,0 +1,308 @@
+// elfric-bench: the speed–accuracy trade of the history engine against what DEM codes use instead (issue 7).
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <map>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <benchmark/benchmark.h>
+#include <fmt/format.h>
+
+#include <elfric/history/tangential_law.hpp>
+#include <elfric/laws/hertz.hpp>
+#include <elfric/models/material.hpp>
+
+#include "batch.hpp"
+#include "fixture.hpp"
+#include "methods.hpp"
+#include "paths.hpp"
+#include "report.hpp"
+
+namespace elfric::bench {
+namespace {
+
+struct run_config {
+  std::string mode;
+  std::size_t length, variants, contacts;
+  std::size_t state_budget;  ///< bytes of per-contact state per benchmark: fewer contacts for big states
+  double min_time;
+  std::vector<std::size_t> scaling_lengths;
+  std::size_t scaling_contacts;
+  std::size_t batch_contacts, batch_warmup, batch_steps;
+};
+
+run_config config_for(const std::string& mode) {
+  if (mode == "smoke") return {mode, 128, 2, 64, 1 << 20, 1e-3, {64, 256}, 8, 10000, 2, 2};
+  if (mode == "quick") return {mode, 2048, 8, 4096, 32 << 20, 0.1, {256, 1024, 4096, 16384}, 128, 1000000, 16, 10};
+  return {mode, 4096, 16, 4096, 64 << 20, 0.5, {256, 1024, 4096, 16384, 65536}, 256, 1000000, 64, 32};
+}
+
+/// The physical setting: steel on steel, R = 10 mm, f = 0.3, ζ0 = 1 µm (SI units).
+struct setting {
+  contact_pair pair = contact_pair::equal(material(210e9, 0.3));
+  hertz_law law{pair.effective_modulus(), 0.01};
+  double f = 0.3;
+  double kappa = pair.compliance_ratio();
+  double zeta0 = 1e-6;
+  [[nodiscard]] path_scale scale() const { return {zeta0, f * kappa * zeta0}; }
+};
+
+/// Every benchmark: Google Benchmark times the runs; `on_time` files the per-step time.
+class suite {
+ public:
+  suite(const run_config& cfg, const setting& s) : cfg_(cfg), s_(s) {
+    for (path_kind k : {path_kind::walk, path_kind::impact, path_kind::fretting})
+      paths_.push_back(make_paths(k, cfg.length, cfg.variants, s.scale()));
+    const engine_method<dynamic_bands> exact(s.law, s.f, s.kappa, {0, false});
+    for (const auto& ps : paths_) reference_.push_back(record(exact, ps));
+  }
+
+  /// Registers `name` on every path: the factory makes the method for a path set.
+  template <class Factory>
+  void add(const std::string& name, Factory factory, bool main_table = true) {
+    for (std::size_t k = 0; k < paths_.size(); ++k) add_on(name, factory, k, main_table);
+  }
+  template <class Factory>
+  void add_on(const std::string& name, Factory factory, std::size_t k, bool main_table) {
+    const path_set& ps = paths_[k];
+    auto method = std::make_shared<const std::decay_t<decltype(*factory(ps))>>(*factory(ps));
+    using M = std::decay_t<decltype(*method)>;
+    const std::string kind(bench::name(ps.kind));
+    if (main_table && std::find(methods_.begin(), methods_.end(), name) == methods_.end()) methods_.push_back(name);
+    const std::size_t sample_bytes = std::max<std::size_t>(M::bytes(method->make_state()), 1);
+    const std::size_t contacts = std::clamp<std::size_t>(cfg_.state_budget / sample_bytes, 16, cfg_.contacts);
+    auto array = std::make_shared<contact_array<M>>(method, ps, contacts);
+    const std::string bench_name = name + "/" + kind;
+    steps_per_iteration_[bench_name] = static_cast<double>(contacts);
+    target_[bench_name] = {name, kind};
+    accuracy_jobs_.push_back([this, method, k, name, kind] {
+      const accuracy a = measure_accuracy(*method, paths_[k], reference_[k], s_.f);
+      auto& cell = table_[name][kind];
+      cell.max_error = a.max_error;
+      cell.max_error_vs_peak = a.max_error_vs_peak;
+      cell.bytes = static_cast<double>(a.peak_bytes);
+    });
+    profiles_[bench_name] = [array](std::size_t steps) {
+      array->warm_up();
+      benchmark::DoNotOptimize(array->profile(steps));
+    };
+    benchmark::RegisterBenchmark(bench_name.c_str(), [array](benchmark::State& st) { array->run(st); })
+        ->MinTime(cfg_.min_time)
+        ->Unit(benchmark::kNanosecond);
+  }
+
+  /// Cost against path length: every contact through one whole lap of `length` steps.
+  template <class Method>
+  void add_length_scaling(const std::string& name, std::shared_ptr<const Method> method, path_kind kind) {
+    for (std::size_t length : cfg_.scaling_lengths) {
+      auto& ps = scaling_paths_.emplace_back(
+          std::make_unique<path_set>(make_paths(kind, length, cfg_.variants, s_.scale())));
+      auto runner = std::make_shared<lap_runner<Method>>(method, *ps, cfg_.scaling_contacts);
+      const std::string bench_name = fmt::format("length/{}/{}/{}", name, bench::name(kind), length);
+      steps_per_iteration_[bench_name] = static_cast<double>(runner->steps_per_iteration());
+      const std::string series = fmt::format("{}/{}", name, bench::name(kind));
+      length_series_[series].push_back({static_cast<double>(length), 0, static_cast<double>(runner->peak_bytes())});
+      length_target_[bench_name] = {series, length_series_[series].size() - 1};
+      benchmark::RegisterBenchmark(bench_name.c_str(), [runner](benchmark::State& st) { runner->run(st); })
+          ->MinTime(cfg_.min_time)
+          ->Unit(benchmark::kNanosecond);
+    }
+  }
+
+  void run_accuracy() {
+    for (auto& job : accuracy_jobs_) job();
+  }
+  bool profile(const std::string& bench_name, std::size_t steps) {
+    const auto it = profiles_.find(bench_name);
+    if (it == profiles_.end()) return false;
+    it->second(steps);
+    return true;
+  }
+  void file_times(const std::map<std::string, double>& seconds_per_iteration) {
+    for (const auto& [bench_name, seconds] : seconds_per_iteration) {
+      const double ns = 1e9 * seconds / steps_per_iteration_.at(bench_name);
+      if (const auto t = target_.find(bench_name); t != target_.end()) table_[t->second.first][t->second.second].ns = ns;
+      if (const auto t = length_target_.find(bench_name); t != length_target_.end())
+        length_series_[t->second.first][t->second.second].ns = ns;
+    }
+  }
+
+  [[nodiscard]] const std::vector<std::string>& methods() const { return methods_; }
+  [[nodiscard]] const std::vector<path_set>& paths() const { return paths_; }
+  [[nodiscard]] const std::map<std::string, std::map<std::string, cell>>& table() const { return table_; }
+  [[nodiscard]] const std::map<std::string, std::vector<point>>& length_series() const { return length_series_; }
+
+ private:
+  const run_config& cfg_;
+  const setting& s_;
+  std::vector<path_set> paths_;
+  std::vector<reference_forces> reference_;
+  std::vector<std::unique_ptr<path_set>> scaling_paths_;
+  std::vector<std::string> methods_;
+  std::vector<std::function<void()>> accuracy_jobs_;
+  std::map<std::string, std::function<void(std::size_t)>> profiles_;
+  std::map<std::string, double> steps_per_iteration_;
+  std::map<std::string, std::pair<std::string, std::string>> target_;
+  std::map<std::string, std::pair<std::string, std::size_t>> length_target_;
+  std::map<std::string, std::map<std::string, cell>> table_;
+  std::map<std::string, std::vector<point>> length_series_;
+};
+
+/// Collects CPU seconds per iteration (single-threaded runs: CPU time is the least disturbed
+/// by other processes on a shared machine), and prints the usual console table.
+class collecting_reporter : public benchmark::ConsoleReporter {
+ public:
+  collecting_reporter() : ConsoleReporter(OO_Tabular) {}
+  std::map<std::string, double> seconds_per_iteration;
+  void ReportRuns(const std::vector<Run>& runs) override {
+    for (const Run& r : runs)
+      if (!r.error_occurred && r.run_type == Run::RT_Iteration && r.iterations > 0)
+        seconds_per_iteration[r.run_name.function_name] = r.cpu_accumulated_time / static_cast<double>(r.iterations);
+    ConsoleReporter::ReportRuns(runs);
+  }
+};
+
+template <std::size_t N>
+auto capacity(const setting& s, bool energy = false) {
+  return [&s, energy](const path_set&) {
+    return std::make_shared<engine_method<fixed_bands<N>>>(s.law, s.f, s.kappa, history_options{0, energy});
+  };
+}
+
+void register_methods(suite& b, const setting& s) {
+  const auto dynamic = [&s](double delta, bool energy) {
+    return [&s, delta, energy](const path_set&) {
+      return std::make_shared<engine_method<dynamic_bands>>(s.law, s.f, s.kappa, history_options{delta, energy});
+    };
+  };
+  b.add("exact", dynamic(0, false));
+  b.add("exact+energy", dynamic(0, true));
+  b.add("capacity-4", capacity<4>(s));
+  b.add("capacity-8", capacity<8>(s));
+  b.add("capacity-16", capacity<16>(s));
+  b.add("capacity-32", capacity<32>(s));
+  b.add("capacity-16+energy", capacity<16>(s, true));
+  for (int e = 2; e <= 8; ++e) b.add(fmt::format("merge-1e-{}", e), dynamic(std::pow(10.0, -e), false));
+  for (std::size_t n : {100, 1000, 10000})
+    b.add(fmt::format("spring-bed-{}", n), [&s, n](const path_set& ps) {
+      return std::make_shared<spring_bed_method>(s.law, s.f, s.kappa, ps.max_zeta, n);
+    });
+  const tangential_law<hertz_law> engine(s.law, s.f, s.kappa, {0, false});
+  const monotone_table table(engine, s.zeta0, 64);
+  b.add("lookup-table", [table](const path_set&) { return std::make_shared<competitor_method<monotone_table>>(table); });
+  const dem_shortcut dem(s.law, s.f, s.pair.effective_shear_modulus());
+  b.add("dem-shortcut", [dem](const path_set&) { return std::make_shared<competitor_method<dem_shortcut>>(dem); });
+  b.add("hertz-force", [&s](const path_set&) { return std::make_shared<hertz_force_method>(s.law); });
+  // Capacity scaling beyond the main table (the impact path fills the stack).
+  b.add_on("capacity-64", capacity<64>(s), 1, false);
+  b.add_on("capacity-128", capacity<128>(s), 1, false);
+}
+
+void register_length_scaling(suite& b, const setting& s) {
+  auto exact = std::make_shared<const engine_method<dynamic_bands>>(s.law, s.f, s.kappa, history_options{0, false});
+  auto cap16 = std::make_shared<const engine_method<fixed_bands<16>>>(s.law, s.f, s.kappa, history_options{0, false});
+  for (path_kind k : {path_kind::walk, path_kind::decaying_fretting}) {
+    b.add_length_scaling("exact", exact, k);
+    b.add_length_scaling("capacity-16", cap16, k);
+  }
+}
+
+struct options {
+  std::string mode = "full";
+  std::string json, tsv, markdown, profile;
+  std::size_t profile_steps = 2000;
+  std::vector<char*> passthrough;
+};
+
+[[noreturn]] void usage_error(const std::string& message) {
+  std::fprintf(stderr, "elfric-bench: %s\n", message.c_str());
+  std::exit(2);
+}
+
+options parse(int argc, char** argv) {
+  options o;
+  o.passthrough.push_back(argv[0]);
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    const auto value = [&](const char* what) -> std::string {
+      if (i + 1 >= argc) usage_error(fmt::format("{} needs a value ({})", a, what));
+      return argv[++i];
+    };
+    if (a == "--quick") o.mode = "quick";
+    else if (a == "--smoke") o.mode = "smoke";
+    else if (a == "--json") o.json = value("output file");
+    else if (a == "--tsv") o.tsv = value("output file");
+    else if (a == "--markdown") o.markdown = value("output file");
+    else if (a == "--profile") o.profile = value("benchmark name, e.g. exact/impact");
+    else if (a == "--profile-steps") {
+      const std::string v = value("time steps");
+      try {
+        o.profile_steps = std::stoul(v);
+      } catch (const std::exception&) {
+        usage_error(fmt::format("--profile-steps = {}, but must be a positive integer", v));
+      }
+    } else if (a.rfind("--benchmark_", 0) == 0) o.passthrough.push_back(argv[i]);
+    else if (a == "--help" || a == "-h") {
+      std::puts("elfric-bench [--quick | --smoke] [--json FILE] [--tsv FILE] [--markdown FILE]\n"
+                "             [--profile NAME [--profile-steps N]] [--benchmark_* flags]");
+      std::exit(0);
+    } else usage_error(fmt::format("unknown option {} (see --help)", a));
+  }
+  return o;
+}
+
+}  // namespace
+}  // namespace elfric::bench
+
+int main(int argc, char** argv) {
+  using namespace elfric::bench;
+  options opt = parse(argc, argv);
+  for (const std::string* out : {&opt.json, &opt.tsv, &opt.markdown}) {  // before a minute of measuring
+    if (out->empty()) continue;
+    const auto dir = std::filesystem::absolute(*out).parent_path();
+    if (!std::filesystem::is_directory(dir))
+      usage_error(fmt::format("output file = {}: directory {} does not exist", *out, dir.string()));
+  }
+  try {
+    const run_config cfg = config_for(opt.mode);
+    const setting s;
+    suite b(cfg, s);
+    register_methods(b, s);
+    register_length_scaling(b, s);
+    if (!opt.profile.empty()) {
+      if (!b.profile(opt.profile, opt.profile_steps)) usage_error(fmt::format("--profile = {}: no such benchmark", opt.profile));
+      return 0;
+    }
+    const double load_before = load_average();
+    b.run_accuracy();
+    int bargc = static_cast<int>(opt.passthrough.size());
+    benchmark::Initialize(&bargc, opt.passthrough.data());
+    collecting_reporter reporter;
+    benchmark::RunSpecifiedBenchmarks(&reporter);
+    benchmark::Shutdown();
+    b.file_times(reporter.seconds_per_iteration);
+
+    std::vector<const path_set*> kinds;
+    for (const auto& ps : b.paths()) kinds.push_back(&ps);
+    const elfric::tangential_law<elfric::hertz_law> engine(s.law, s.f, s.kappa, {0, false});
+    const dem_shortcut dem(s.law, s.f, s.pair.effective_shear_modulus());
+    const auto batch = batch_throughput(kinds, cfg.batch_contacts, cfg.batch_warmup, cfg.batch_steps, engine, dem);
+
+    report rep{cfg.mode, cfg.length, cfg.variants, cfg.contacts, load_before, load_average(),
+               b.methods(), b.table(), b.length_series(), batch};
+    if (!opt.json.empty()) write_atomically(opt.json, rep.json());
+    if (!opt.tsv.empty()) write_atomically(opt.tsv, rep.tsv());
+    if (!opt.markdown.empty()) write_atomically(opt.markdown, rep.markdown());
+    std::fputs(rep.summary().c_str(), stdout);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "elfric-bench: %s\n", e.what());
+    return 2;
+  }
+  return 0;
+}

@@ -1,0 +1,131 @@
+// elfric traction: p(x), q(x), f·p(x) and the stick/slip/free state across the contact after step K of a load path.
+#include <cmath>
+#include <memory>
+
+#include <fmt/format.h>
+
+#include <elfric/history/tangential_law.hpp>
+#include <elfric/models/parse.hpp>
+#include <elfric/models/path_file.hpp>
+
+#include "common.hpp"
+#include "plot.hpp"
+
+namespace elfric::cli {
+
+namespace {
+struct traction_options {
+  law_options law;
+  double friction = -1;
+  std::optional<double> kappa;
+  std::string path, control = "displacement", plot;
+  int step = 0, points = 101;
+};
+
+struct traction_profile {
+  std::vector<double> x, p, q, fp;
+  std::vector<const char*> state;
+};
+
+/// Runs the path to vertex `step` (1-based) and samples N points over [−1.1a, 1.1a].
+template <class Law>
+traction_profile profile(const tangential_law<Law>& engine, const load_path& path, int step, int points) {
+  dynamic_state st;
+  for (int k = 0; k < step; ++k) {
+    const path_vertex& v = path.vertices[k];
+    try {
+      if (path.control == path_control::force) engine.step_force(st, v.first, v.second);
+      else if constexpr (Law::has_finite_approach) engine.step(st, v.first, v.second);
+    } catch (const std::exception& e) {
+      throw model_error(fmt::format("{}:{}: {}", path.source, v.line, e.what()));
+    }
+  }
+  const slip_zone s = engine.slip(st);
+  if (!(s.contact_radius > 0))
+    throw model_error(fmt::format("--step {}: the bodies are apart after this step (no contact)", step));
+  const double f = engine.friction_coefficient(), span = 1.1 * s.contact_radius;
+  traction_profile t;
+  for (int i = 0; i < points; ++i) {
+    const double x = -span + 2 * span * i / (points - 1);
+    const double p = engine.pressure(st, x);
+    t.x.push_back(x);
+    t.p.push_back(p);
+    t.q.push_back(engine.traction(st, x));
+    t.fp.push_back(f * p);
+    t.state.push_back(std::abs(x) >= s.contact_radius ? "free" : std::abs(x) < s.stick_radius ? "stick" : "slip");
+  }
+  return t;
+}
+
+void plot_profile(const std::string& file, const traction_profile& t, int step) {
+  plot_spec spec{fmt::format("Tractions after step {}", step), "x", "traction", {}, {}};
+  std::vector<double> neg_fp;
+  for (double v : t.fp) neg_fp.push_back(-v);
+  spec.series = {{"p(x)", t.x, t.p, "lines lw 2 lc rgb '#444444'"},
+                 {"f p(x)", t.x, t.fp, "lines lw 1.5 dt 2 lc rgb '#b2182b'"},
+                 {"-f p(x)", t.x, neg_fp, "lines lw 1.5 dt 2 lc rgb '#b2182b'"},
+                 {"q(x)", t.x, t.q, "lines lw 2.5 lc rgb '#2166ac'"}};
+  // Shade the stick zone: the interval of x where the state is "stick".
+  double lo = 0, hi = 0;
+  bool any = false;
+  for (std::size_t i = 0; i < t.x.size(); ++i)
+    if (std::string_view(t.state[i]) == "stick") lo = any ? lo : t.x[i], hi = t.x[i], any = true;
+  if (any)
+    spec.extra = fmt::format("set object 1 rect from {},graph 0 to {},graph 1 fc rgb '#d9ead3' fs solid 0.5 noborder behind\n"
+                             "set label 1 'stick' at {},graph 0.95 center", lo, hi, 0.5 * (lo + hi));
+  render_plot(file, spec);
+}
+
+std::string run_traction(const traction_options& o) {
+  const auto pair = make_pair(o.law.bodies);
+  const any_law law = make_law(o.law, pair);
+  if (!(o.friction >= 0 && std::isfinite(o.friction)))
+    throw input_error(fmt::format("--friction = {} must be finite and >= 0", o.friction));
+  if (o.points < 2) throw input_error(fmt::format("--points = {} must be >= 2", o.points));
+  if (o.control != "displacement" && o.control != "force")
+    throw input_error(fmt::format("--control = '{}' must be displacement or force", o.control));
+  const auto control = o.control == "force" ? path_control::force : path_control::displacement;
+  return std::visit(
+      [&](const auto& l) {
+        using L = std::decay_t<decltype(l)>;
+        if (control == path_control::displacement && !L::has_finite_approach)
+          throw input_error(fmt::format("--control displacement: law {} has no finite approach; use --control force", l.name()));
+        double kappa = 0;
+        if (o.kappa) kappa = *o.kappa;
+        else if (pair) kappa = pair->compliance_ratio();
+        else throw input_error(fmt::format("--kappa is required for law {} (no --body to derive it from)", l.name()));
+        const tangential_law<L> engine(l, o.friction, kappa);
+        const load_path path = read_load_path(o.path, control);
+        if (o.step < 1 || o.step > static_cast<int>(path.vertices.size()))
+          throw input_error(fmt::format("--step = {} must be in [1, {}] (the vertices of {})", o.step,
+                                        path.vertices.size(), path.source));
+        const traction_profile t = profile(engine, path, o.step, o.points);
+        if (!o.plot.empty()) plot_profile(o.plot, t, o.step);
+        std::string out = "x,p,q,fp,state\n";
+        for (std::size_t i = 0; i < t.x.size(); ++i)
+          out += fmt::format("{:.17g},{:.17g},{:.17g},{:.17g},{}\n", t.x[i], t.p[i], t.q[i], t.fp[i], t.state[i]);
+        return out;
+      },
+      law);
+}
+}  // namespace
+
+void add_traction_command(CLI::App& root, command& selected) {
+  auto o = std::make_shared<traction_options>();
+  CLI::App* sub = root.add_subcommand(
+      "traction", std::string("Pressure p, traction q and the Coulomb bound f*p across the contact after step K of a\n"
+                              "load path: CSV x,p,q,fp,state (state = stick, slip or free), N points over [-1.1a, 1.1a].\n") +
+                      units_note);
+  add_law_options(*sub, o->law);
+  sub->add_option("--friction", o->friction, "Coulomb coefficient f >= 0")->required();
+  sub->add_option("--kappa", o->kappa, "compliance ratio kappa (default: E*/(4G*) of the bodies)");
+  sub->add_option("--path", o->path, "path file (CSV zeta,xi or Fz,Fx; '-' = stdin)")->required();
+  sub->add_option("--control", o->control, "displacement (zeta,xi) or force (Fz,Fx)")->capture_default_str();
+  sub->add_option("--step", o->step, "the state after vertex K (1-based)")->required();
+  sub->add_option("--points", o->points, "number of points N")->capture_default_str();
+  sub->add_option("--plot", o->plot, "also render q(x) beside p(x) and f p(x) to FILE.svg or FILE.png (gnuplot)");
+  sub->footer(law_list_help());
+  sub->callback([o, &selected] { selected = [o] { return run_guarded([&] { return run_traction(*o); }); }; });
+}
+
+}  // namespace elfric::cli

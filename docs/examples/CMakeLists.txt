@@ -1,0 +1,2 @@
+# Worked examples behind the documentation (each builds one target and registers its ctest check).
+add_subdirectory(annulus)

@@ -1,0 +1,92 @@
+// Small numerical kernels shared by the closed-form laws: stable series, power differences, Gauss pieces.
+#pragma once
+#include <cmath>
+#include <cstdint>
+#include <limits>
+
+#include <boost/math/quadrature/gauss.hpp>
+#include <boost/math/tools/roots.hpp>
+
+namespace elfric::detail {
+
+/// sin θ − θ cos θ; for θ < 1 the alternating series Σ (−1)^{k+1} 2k θ^{2k+1}/(2k+1)!
+/// (closed_forms.md §2b), whose terms decrease from the first, so no digit is lost.
+template <class T>
+T sin_minus_theta_cos(T th) noexcept {
+  using std::cos, std::sin;
+  if (!(th < T(1))) return sin(th) - th * cos(th);
+  const T t2 = th * th;
+  T u = th * t2 / T(6);  // θ^{2k+1}/(2k+1)!, k = 1
+  T sum = T(0);
+  for (int k = 1; k < 80; ++k) {
+    const T term = T(2 * k) * u;
+    sum += (k % 2 == 1) ? term : T(-term);
+    if (term <= std::numeric_limits<T>::epsilon() * sum / T(8)) break;
+    u *= t2 / T((2 * k + 2) * (2 * k + 3));
+  }
+  return sum;
+}
+
+/// x − sin x; for x < 2 the series Σ (−1)^{k+1} x^{2k+1}/(2k+1)! (closed_forms.md §2a: 2ψ − sin 2ψ).
+template <class T>
+T x_minus_sin(T x) noexcept {
+  using std::sin;
+  if (!(x < T(2))) return x - sin(x);
+  const T x2 = x * x;
+  T u = x * x2 / T(6);
+  T sum = T(0);
+  for (int k = 1; k < 80; ++k) {
+    sum += (k % 2 == 1) ? u : T(-u);
+    if (u <= std::numeric_limits<T>::epsilon() * sum / T(8)) break;
+    u *= x2 / T((2 * k + 2) * (2 * k + 3));
+  }
+  return sum;
+}
+
+/// s1^m − s2^m for s1 >= s2 >= 0 without cancellation: −s1^m expm1(m log1p(−(s1 − s2)/s1)).
+template <class T>
+T power_difference(T s1, T s2, T m) noexcept {
+  using std::expm1, std::log1p, std::pow;
+  if (!(s2 > T(0))) return pow(s1, m);
+  return -pow(s1, m) * expm1(m * log1p(-(s1 - s2) / s1));
+}
+
+/// ∫_lo^hi f for f analytic on (origin, ∞) near [lo, hi], origin <= lo the nearest
+/// singularity: pieces with (top − origin)/(bottom − origin) <= 4/3 and 10-point
+/// Gauss–Legendre on each (Bernstein parameter >= 13: each piece exact to ~1e-22 of its
+/// variation). The outer limits enter exactly, so a narrow [lo, hi] keeps its width and
+/// the sum of positive terms loses no digit. If lo == origin (a √-type end), the last
+/// piece below 1e-6 (hi − origin) is taken in w = √(t − origin).
+template <class F>
+double graded_gauss(F f, double lo, double hi, double origin = 0.0) noexcept {
+  using rule = boost::math::quadrature::gauss<double, 10>;
+  double sum = 0;
+  double top = hi;
+  while (top > lo) {
+    double bottom = origin + 0.75 * (top - origin);
+    if (lo == origin && bottom - origin < 1e-6 * (hi - origin)) {
+      sum += rule::integrate([&](double w) { return 2 * w * f(origin + w * w); }, 0.0, std::sqrt(top - origin));
+      break;
+    }
+    if (bottom < lo) bottom = lo;
+    sum += rule::integrate(f, bottom, top);
+    top = bottom;
+  }
+  return sum;
+}
+
+/// A root of f on [lo, hi] (f(lo) <= 0 <= f(hi)) by TOMS 748 to the full precision of T.
+template <class T, class F>
+T bracketed_root(F f, T lo, T hi) noexcept {
+  std::uintmax_t iters = 300;
+  try {
+    const auto r = boost::math::tools::toms748_solve(
+        f, lo, hi, boost::math::tools::eps_tolerance<T>(std::numeric_limits<T>::digits), iters);
+    return (r.first + r.second) / T(2);
+  } catch (...) {  // no sign change after rounding: the nearer end
+    using std::abs;
+    return abs(f(lo)) < abs(f(hi)) ? lo : hi;
+  }
+}
+
+}  // namespace elfric::detail

@@ -1,0 +1,268 @@
+// A general symmetric 2D profile on a half-plane, given by its slope h'(x) (Muskhelishvili inversion; Johnson 1985 ch. 2; closed_forms.md §3a).
+#pragma once
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <memory>
+#include <numbers>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+#include <boost/math/quadrature/gauss_kronrod.hpp>
+
+#include <elfric/laws/detail/numerics.hpp>
+#include <elfric/laws/errors.hpp>
+#include <elfric/laws/local_profile.hpp>  // invalid_row
+#include <elfric/laws/normal_law.hpp>
+
+namespace elfric {
+
+/// h'(x) piecewise linear through (xᵢ, h'ᵢ): x₀ = 0, x increasing, h' >= 0 non-decreasing
+/// (a convex profile, so that P(a) increases and the contact is one interval); beyond the
+/// last row the last segment is extended. Its moments are exact in any scalar type.
+class piecewise_linear_slope {
+ public:
+  piecewise_linear_slope(std::vector<double> x, std::vector<double> slope);
+
+  [[nodiscard]] double slope(double x) const noexcept { return value(x); }
+  [[nodiscard]] double curvature(double x) const noexcept {
+    const std::size_t i = seg(std::abs(x));
+    return (d_->v[i + 1] - d_->v[i]) / (d_->x[i + 1] - d_->x[i]);
+  }
+  [[nodiscard]] const std::vector<double>& breakpoints() const noexcept { return d_->x; }
+  /// The largest x with h' = 0 on [0, x] (the flat part; P = 0 until a exceeds it).
+  [[nodiscard]] double flat_half_width() const noexcept { return d_->flat; }
+
+  /// ∫_0^a s h'(s)/√(a² − s²) ds, per segment with ∫s/√ = −√(a² − s²), ∫s²/√ = (a²/2)asin(s/a) − (s/2)√(a² − s²).
+  template <class T>
+  [[nodiscard]] T moment(T a) const noexcept {
+    using std::atan2, std::sqrt;
+    const auto& d = *d_;
+    T sum = T(0);
+    auto c = [&](T s) { return sqrt((a - s) * (a + s)); };
+    for (std::size_t k = 0; k + 1 < d.x.size(); ++k) {
+      const T lo = T(d.x[k]);
+      if (!(lo < a)) break;
+      const bool last = k + 2 == d.x.size();
+      const T hi = (last || !(T(d.x[k + 1]) < a)) ? a : T(d.x[k + 1]);
+      const T beta = T((d.v[k + 1] - d.v[k]) / (d.x[k + 1] - d.x[k]));
+      const T alpha = T(d.v[k]) - beta * lo;
+      const T c_lo = c(lo), c_hi = c(hi);
+      // asin(hi/a) − asin(lo/a) from the sine and cosine of the difference: no cancellation
+      const T d_asin = atan2(hi * c_lo - lo * c_hi, c_hi * c_lo + hi * lo);
+      sum += alpha * (c_lo - c_hi) + beta * (a * a / T(2) * d_asin - (hi * c_hi - lo * c_lo) / T(2));
+    }
+    return sum;
+  }
+  /// d/da of the moment: h'(0) + a ∫_0^{π/2} h''(a sin φ) dφ = h'(0) + a Σ βₖ [asin(·/a)]ₖ.
+  template <class T>
+  [[nodiscard]] T moment_derivative(T a) const noexcept {
+    using std::atan2, std::sqrt;
+    const auto& d = *d_;
+    T sum = T(0);
+    for (std::size_t k = 0; k + 1 < d.x.size(); ++k) {
+      const T lo = T(d.x[k]);
+      if (!(lo < a)) break;
+      const bool last = k + 2 == d.x.size();
+      const T beta = T((d.v[k + 1] - d.v[k]) / (d.x[k + 1] - d.x[k]));
+      const T hi = (last || !(T(d.x[k + 1]) < a)) ? a : T(d.x[k + 1]);
+      const T c_lo = sqrt((a - lo) * (a + lo)), c_hi = sqrt((a - hi) * (a + hi));
+      sum += beta * atan2(hi * c_lo - lo * c_hi, c_hi * c_lo + hi * lo);
+    }
+    return T(d.v[0]) + a * sum;
+  }
+
+ private:
+  struct data {
+    std::vector<double> x, v;
+    double flat;
+  };
+  std::size_t seg(double x) const noexcept {
+    const auto& xs = d_->x;
+    const std::size_t i = static_cast<std::size_t>(std::upper_bound(xs.begin(), xs.end(), x) - xs.begin());
+    return std::clamp<std::size_t>(i, 1, xs.size() - 1) - 1;
+  }
+  double value(double x) const noexcept {
+    const double sign = x < 0 ? -1.0 : 1.0;
+    x = std::abs(x);
+    const std::size_t i = seg(x);
+    const auto& d = *d_;
+    return sign * (d.v[i] + (x - d.x[i]) * (d.v[i + 1] - d.v[i]) / (d.x[i + 1] - d.x[i]));
+  }
+  std::shared_ptr<const data> d_;
+};
+
+inline piecewise_linear_slope::piecewise_linear_slope(std::vector<double> x, std::vector<double> v) {
+  constexpr std::string_view owner = "half-plane";
+  if (x.size() != v.size() || x.size() < 2)
+    throw invalid_parameter(owner, "number of slope rows", static_cast<double>(x.size()), ">= 2 (x,dh pairs)");
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    if (!std::isfinite(x[i]) || x[i] < 0) throw invalid_row(owner, "x", i + 1, x[i], "finite and >= 0");
+    if (!std::isfinite(v[i]) || v[i] < 0) throw invalid_row(owner, "dh", i + 1, v[i], "finite and >= 0");
+    if (i == 0) {
+      if (x[0] != 0) throw invalid_row(owner, "x", 1, x[0], "0 (the table starts on the axis)");
+      continue;
+    }
+    if (!(x[i] > x[i - 1]))
+      throw invalid_row(owner, "x", i + 1, x[i],
+                        fmt::format("> x at row {} = {} ({})", i, x[i - 1], x[i] == x[i - 1] ? "duplicate" : "unsorted"));
+    if (v[i] < v[i - 1])
+      throw invalid_row(owner, "dh", i + 1, v[i],
+                        fmt::format(">= dh at row {} = {} (the profile must be convex)", i, v[i - 1]));
+  }
+  if (!(v.back() > 0)) throw invalid_row(owner, "dh", v.size(), v.back(), "> 0 (the profile must rise)");
+  double flat = 0;
+  for (std::size_t i = 0; i < v.size() && v[i] == 0; ++i) flat = x[i];
+  d_ = std::make_shared<const data>(data{std::move(x), std::move(v), flat});
+}
+
+/// h' and h'' as callables (double → double, must not throw), with the abscissae where
+/// either is not smooth and the flat half-width (h' = 0 on [0, flat]).
+template <class Slope, class Curvature>
+struct callable_slope {
+  Slope slope_fn;
+  Curvature curvature_fn;
+  std::vector<double> breaks;
+  double flat = 0;
+  [[nodiscard]] double slope(double x) const noexcept { return x < 0 ? -slope_fn(-x) : slope_fn(x); }
+  [[nodiscard]] double curvature(double x) const noexcept { return curvature_fn(std::abs(x)); }
+  [[nodiscard]] const std::vector<double>& breakpoints() const noexcept { return breaks; }
+  [[nodiscard]] double flat_half_width() const noexcept { return flat; }
+};
+
+namespace detail {
+/// ∫_lo^hi f by Gauss–Kronrod 21, split at the given interior points (where f is not smooth);
+/// on each piece f is analytic, so the 21-point rule is already at rounding level and the
+/// adaptive refinement (depth <= 6) only guards against a near-singular callable.
+template <class F>
+double split_integral(F f, std::vector<double> cuts, double lo, double hi) noexcept {
+  cuts.push_back(lo);
+  cuts.push_back(hi);
+  std::sort(cuts.begin(), cuts.end());
+  double sum = 0;
+  for (std::size_t i = 0; i + 1 < cuts.size(); ++i) {
+    const double l = std::max(lo, cuts[i]), h = std::min(hi, cuts[i + 1]);
+    if (h > l) sum += boost::math::quadrature::gauss_kronrod<double, 21>::integrate(f, l, h, 6, 1e-14);
+  }
+  return sum;
+}
+}  // namespace detail
+
+/// Symmetric profile h(|x|) with slope h' (odd) on a half-plane, plane strain, modulus E*;
+/// λ = the half-width a, bounded pressure at both edges:
+///   P(a) = E*∫_0^a s h'(s)/√(a² − s²) ds,   dP/da = E*[h'(0) + a∫_0^{π/2} h''(a sin φ) dφ],
+///   p(x) = (E*/(2π))√(a² − x²) PV∫_{−a}^{a} h'(s)/(√(a² − s²)(s − x)) ds
+///        = (E*/(2π))√(a² − x²) ∫_{−π/2}^{π/2} [h'(a sin φ) − h'(x)]/(a sin φ − x) dφ
+/// (the PV of 1/(√(a² − s²)(s − x)) vanishes, leaving a bounded difference quotient; h''
+/// replaces it where s → x). Profile: piecewise_linear_slope (exact moments, any scalar;
+/// the CLI's `x,dh` table) or callable_slope (adaptive Gauss–Kronrod, double).
+/// Valid for convex profiles (P increasing) and a ≪ the profile's radius of curvature.
+template <class Profile>
+class basic_half_plane_law {
+ public:
+  static constexpr law_dimension dimension = law_dimension::plane_2d;
+  static constexpr bool has_finite_approach = false;
+
+  basic_half_plane_law(double effective_modulus, Profile profile)
+      : modulus_(detail::require_positive("half-plane", "effective modulus E*", effective_modulus)),
+        profile_(std::move(profile)) {}
+
+  [[nodiscard]] static constexpr std::string_view name() noexcept { return "half-plane"; }
+  [[nodiscard]] double effective_modulus() const noexcept { return modulus_; }
+  [[nodiscard]] const Profile& profile() const noexcept { return profile_; }
+  [[nodiscard]] double initial_half_width() const noexcept { return profile_.flat_half_width(); }
+
+  template <class T>
+  [[nodiscard]] T force(T a) const noexcept {
+    if (!(a > T(profile_.flat_half_width()))) return T(0);
+    if constexpr (requires { profile_.template moment<T>(a); }) {
+      return T(modulus_) * profile_.template moment<T>(a);
+    } else {
+      const double ad = a;
+      auto f = [&](double phi) { const double s = ad * std::sin(phi); return s * profile_.slope(s); };
+      return T(modulus_ * detail::split_integral(f, angles(ad), 0.0, std::numbers::pi / 2));
+    }
+  }
+  template <class T>
+  [[nodiscard]] T stiffness(T a) const noexcept {
+    if (!(a > T(profile_.flat_half_width()))) return T(0);
+    if constexpr (requires { profile_.template moment_derivative<T>(a); }) {
+      return T(modulus_) * profile_.template moment_derivative<T>(a);
+    } else {
+      const double ad = a;
+      auto f = [&](double phi) { return profile_.curvature(ad * std::sin(phi)); };
+      return T(modulus_ * (profile_.slope(0.0) + ad * detail::split_integral(f, angles(ad), 0.0, std::numbers::pi / 2)));
+    }
+  }
+  template <class T>
+  [[nodiscard]] T contact_radius(T a) const noexcept {
+    return a > T(profile_.flat_half_width()) ? a : T(0);
+  }
+  [[nodiscard]] double pressure(double x, double a) const noexcept {
+    x = std::abs(x);
+    if (!(a > profile_.flat_half_width()) || !(x < a)) return 0.0;
+    const double hx = profile_.slope(x), cx = profile_.curvature(x);
+    auto quotient = [&](double phi) {
+      const double s = a * std::sin(phi);
+      if (std::abs(s - x) <= 1e-7 * a) return cx;
+      return (profile_.slope(s) - hx) / (s - x);
+    };
+    std::vector<double> cuts = angles(a);
+    for (std::size_t i = 0, n = cuts.size(); i < n; ++i) cuts.push_back(-cuts[i]);
+    cuts.push_back(std::asin(x / a));
+    const double integral = detail::split_integral(quotient, cuts, -std::numbers::pi / 2, std::numbers::pi / 2);
+    return std::max(0.0, modulus_ / (2 * std::numbers::pi) * std::sqrt((a - x) * (a + x)) * integral);
+  }
+  /// P(a₁) − P(a₂): the plain difference when P(a₂) <= P(a₁)/16, else ∫ dP/da split at the
+  /// breakpoints, graded Gauss towards each piece's left node.
+  [[nodiscard]] double force_difference(double a1, double a2) const noexcept {
+    const double flat = profile_.flat_half_width();
+    if (!(a2 > flat)) return force(a1);
+    if (!(a1 > flat)) return -force(a2);
+    if (a1 == a2) return 0.0;
+    const double sign = a1 > a2 ? 1.0 : -1.0;
+    const double hi = std::max(a1, a2), lo = std::min(a1, a2);
+    const double p_hi = force(hi), p_lo = force(lo);
+    if (p_lo <= p_hi / 16) return sign * (p_hi - p_lo);
+    // split at the breakpoints; each piece graded towards its left node (where dP/da has
+    // a √ branch), in t itself so that the exact limits keep the width
+    std::vector<double> nodes{0.0};
+    for (double b : profile_.breakpoints())
+      if (b > 0 && b < hi) nodes.push_back(b);
+    std::sort(nodes.begin(), nodes.end());
+    double sum = 0;
+    for (std::size_t k = 0; k < nodes.size(); ++k) {
+      const double left = nodes[k], right = k + 1 < nodes.size() ? nodes[k + 1] : hi;
+      const double l = std::max(lo, left), r = std::min(hi, right);
+      if (!(r > l)) continue;
+      sum += detail::graded_gauss([&](double t) { return stiffness(t); }, l, r, left);
+    }
+    return sign * sum;
+  }
+
+ private:
+  std::vector<double> angles(double a) const {
+    std::vector<double> out;
+    for (double b : profile_.breakpoints())
+      if (b > 0 && b < a) out.push_back(std::asin(b / a));
+    return out;
+  }
+
+  double modulus_;
+  Profile profile_;
+};
+
+/// The registered half-plane law: h' from an `x,dh` table.
+using half_plane_law = basic_half_plane_law<piecewise_linear_slope>;
+
+/// A half-plane law from callables h'(x) and h''(x) (x >= 0).
+template <class Slope, class Curvature>
+basic_half_plane_law<callable_slope<Slope, Curvature>> make_half_plane_law(
+    double effective_modulus, Slope slope, Curvature curvature, std::vector<double> breakpoints = {},
+    double flat_half_width = 0) {
+  return {effective_modulus, callable_slope<Slope, Curvature>{std::move(slope), std::move(curvature),
+                                                              std::move(breakpoints), flat_half_width}};
+}
+
+}  // namespace elfric

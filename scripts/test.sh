@@ -1,0 +1,14 @@
+#!/usr/bin/env bash
+# Set-up, then the whole test suite twice: a Release build in build/ and an
+# AddressSanitizer + UBSan build in build-asan/ (-DELFRIC_SANITIZE=ON).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bash scripts/setup.sh
+for dir in build build-asan; do
+  sanitize=OFF
+  [[ $dir == build-asan ]] && sanitize=ON
+  echo "== $dir (ELFRIC_SANITIZE=$sanitize)"
+  cmake -S . -B "$dir" -DCMAKE_BUILD_TYPE=Release -DELFRIC_SANITIZE=$sanitize
+  cmake --build "$dir" -j2
+  (cd "$dir" && ctest --output-on-failure -j2)
+done
