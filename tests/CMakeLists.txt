@@ -21,7 +21,8 @@ catch_discover_tests(elfric_tests)
 add_executable(elfric_history_tests
   test_history_mindlin.cpp
   test_history_paths.cpp
-  test_history_extremes.cpp)
+  test_history_extremes.cpp
+  test_history_laws.cpp)
 target_link_libraries(elfric_history_tests PRIVATE elfric::elfric Catch2::Catch2WithMain)
 target_compile_options(elfric_history_tests PRIVATE ${ELFRIC_WARNINGS})
 catch_discover_tests(elfric_history_tests)
