@@ -8,6 +8,7 @@
 #include <elfric/models/path_file.hpp>
 
 #include "common.hpp"
+#include "engine_setup.hpp"
 #include "plot.hpp"
 
 namespace elfric::cli {
@@ -32,14 +33,6 @@ const char* regime_name(step_regime r) {
   return "";
 }
 
-template <class Law>
-double kappa_for(const Law& law, const std::optional<contact_pair>& pair, const std::optional<double>& kappa) {
-  if (kappa) return *kappa;
-  if constexpr (requires { law.compliance_ratio(); }) return law.compliance_ratio();
-  if (pair) return pair->compliance_ratio();
-  throw input_error(fmt::format("--kappa is required for law {} (no --body to derive it from)", law.name()));
-}
-
 /// The CSV and, for --plot, the loop F_x against ξ (or against F_z for laws without ξ).
 struct path_output {
   std::string csv;
@@ -55,16 +48,7 @@ path_output run_path(const tangential_law<Law>& engine, const load_path& path) {
   out = "zeta,xi,Fz,Fx,stick,dissipation,bands,regime,error_bound\n";
   State st;
   for (const auto& v : path.vertices) {
-    step_result r;
-    if (path.control == path_control::force) {
-      try {
-        r = engine.step_force(st, v.first, v.second);
-      } catch (const std::exception& e) {
-        throw model_error(fmt::format("{}:{}: {}", path.source, v.line, e.what()));
-      }
-    } else if constexpr (has_xi) {
-      r = engine.step(st, v.first, v.second);
-    }
+    const step_result r = step_to_vertex(engine, st, path, v);
     const auto slip = engine.slip(st);
     const std::string stick =
         slip.contact_radius > 0 ? fmt::format("{:.17g}", slip.stick_radius / slip.contact_radius) : "";
@@ -94,21 +78,14 @@ path_output run_with_capacity(const tangential_law<Law>& engine, const load_path
 std::string run_history(const history_options_cli& o) {
   const auto pair = make_pair(o.law.bodies);
   const any_law law = make_law(o.law, pair);
-  if (!(o.friction >= 0) || !std::isfinite(o.friction))
-    throw input_error(fmt::format("--friction = {} must be finite and >= 0", o.friction));
-  if (o.kappa && !(*o.kappa > 0 && std::isfinite(*o.kappa)))
-    throw input_error(fmt::format("--kappa = {} must be finite and > 0", *o.kappa));
-  if (o.control != "displacement" && o.control != "force")
-    throw input_error(fmt::format("--control = '{}' must be displacement or force", o.control));
-  const auto control = o.control == "force" ? path_control::force : path_control::displacement;
+  check_friction(o.friction);
+  check_kappa(o.kappa);
+  const path_control control = parse_control(o.control);
   return std::visit(
       [&](const auto& l) {
         using L = std::decay_t<decltype(l)>;
-        if (control == path_control::displacement && !L::has_finite_approach)
-          throw input_error(fmt::format(
-              "--control displacement: law {} has no finite approach; use --control force (or a reference depth)",
-              l.name()));
-        const tangential_law<L> engine(l, o.friction, kappa_for(l, pair, o.kappa),
+        require_control(l, control);
+        const tangential_law<L> engine(l, o.friction, compliance_ratio_for(l, pair, o.kappa),
                                        history_options{o.merge_tolerance, true});
         const load_path path = read_load_path(o.path, control);  // after validating the options
         path_output result = run_with_capacity(engine, path, o.capacity);

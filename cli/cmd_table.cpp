@@ -14,6 +14,7 @@
 #include <elfric/tables/unloading_table.hpp>
 
 #include "common.hpp"
+#include "engine_setup.hpp"
 
 namespace elfric::cli {
 
@@ -82,8 +83,9 @@ std::string run_table(const table_options& o) {
           throw input_error(fmt::format("--table {}: law {} has no finite approach, so xi is not defined", o.table, l.name()));
         } else {
           if (!o.friction) throw input_error("--friction is missing (tangential tables need f)");
-          if (!o.kappa && !pair) throw input_error("--kappa is missing (no --body to compute it from)");
-          const tangential_law engine(l, *o.friction, o.kappa ? *o.kappa : pair->compliance_ratio());
+          check_friction(*o.friction);
+          check_kappa(o.kappa);
+          const tangential_law engine(l, *o.friction, compliance_ratio_for(l, pair, o.kappa));
           const axis xi = parse_axis(o.xi, "--xi", "xi");
           if (!(o.target_error >= 0)) throw input_error(fmt::format("--target-error = {} must be >= 0", o.target_error));
           const refinement_options refine{o.target_error, o.max_nodes};

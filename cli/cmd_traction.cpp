@@ -9,6 +9,7 @@
 #include <elfric/models/path_file.hpp>
 
 #include "common.hpp"
+#include "engine_setup.hpp"
 #include "plot.hpp"
 
 namespace elfric::cli {
@@ -31,15 +32,7 @@ struct traction_profile {
 template <class Law>
 traction_profile profile(const tangential_law<Law>& engine, const load_path& path, int step, int points) {
   dynamic_state st;
-  for (int k = 0; k < step; ++k) {
-    const path_vertex& v = path.vertices[k];
-    try {
-      if (path.control == path_control::force) engine.step_force(st, v.first, v.second);
-      else if constexpr (Law::has_finite_approach) engine.step(st, v.first, v.second);
-    } catch (const std::exception& e) {
-      throw model_error(fmt::format("{}:{}: {}", path.source, v.line, e.what()));
-    }
-  }
+  for (int k = 0; k < step; ++k) step_to_vertex(engine, st, path, path.vertices[k]);
   const slip_zone s = engine.slip(st);
   if (!(s.contact_radius > 0))
     throw model_error(fmt::format("--step {}: the bodies are apart after this step (no contact)", step));
@@ -79,22 +72,15 @@ void plot_profile(const std::string& file, const traction_profile& t, int step) 
 std::string run_traction(const traction_options& o) {
   const auto pair = make_pair(o.law.bodies);
   const any_law law = make_law(o.law, pair);
-  if (!(o.friction >= 0 && std::isfinite(o.friction)))
-    throw input_error(fmt::format("--friction = {} must be finite and >= 0", o.friction));
+  check_friction(o.friction);
+  check_kappa(o.kappa);
   if (o.points < 2) throw input_error(fmt::format("--points = {} must be >= 2", o.points));
-  if (o.control != "displacement" && o.control != "force")
-    throw input_error(fmt::format("--control = '{}' must be displacement or force", o.control));
-  const auto control = o.control == "force" ? path_control::force : path_control::displacement;
+  const path_control control = parse_control(o.control);
   return std::visit(
       [&](const auto& l) {
         using L = std::decay_t<decltype(l)>;
-        if (control == path_control::displacement && !L::has_finite_approach)
-          throw input_error(fmt::format("--control displacement: law {} has no finite approach; use --control force", l.name()));
-        double kappa = 0;
-        if (o.kappa) kappa = *o.kappa;
-        else if (pair) kappa = pair->compliance_ratio();
-        else throw input_error(fmt::format("--kappa is required for law {} (no --body to derive it from)", l.name()));
-        const tangential_law<L> engine(l, o.friction, kappa);
+        require_control(l, control);
+        const tangential_law<L> engine(l, o.friction, compliance_ratio_for(l, pair, o.kappa));
         const load_path path = read_load_path(o.path, control);
         if (o.step < 1 || o.step > static_cast<int>(path.vertices.size()))
           throw input_error(fmt::format("--step = {} must be in [1, {}] (the vertices of {})", o.step,

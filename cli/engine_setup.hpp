@@ -1,0 +1,61 @@
+// What the path-driven subcommands share: f, κ and the control mode validated once; one path vertex as one engine step.
+#pragma once
+#include <cmath>
+#include <optional>
+#include <string>
+
+#include <fmt/format.h>
+
+#include <elfric/history/tangential_law.hpp>
+#include <elfric/models/material.hpp>
+#include <elfric/models/parse.hpp>
+#include <elfric/models/path_file.hpp>
+
+namespace elfric::cli {
+
+inline void check_friction(double f) {
+  if (!(f >= 0) || !std::isfinite(f)) throw input_error(fmt::format("--friction = {} must be finite and >= 0", f));
+}
+
+inline void check_kappa(const std::optional<double>& kappa) {
+  if (kappa && !(*kappa > 0 && std::isfinite(*kappa)))
+    throw input_error(fmt::format("--kappa = {} must be finite and > 0", *kappa));
+}
+
+inline path_control parse_control(const std::string& control) {
+  if (control != "displacement" && control != "force")
+    throw input_error(fmt::format("--control = '{}' must be displacement or force", control));
+  return control == "force" ? path_control::force : path_control::displacement;
+}
+
+/// κ: the option, else the law's own (local laws: k_z/k_x), else the bodies' E*/(4G*).
+template <class Law>
+double compliance_ratio_for(const Law& law, const std::optional<contact_pair>& pair,
+                            const std::optional<double>& kappa) {
+  if (kappa) return *kappa;
+  if constexpr (requires { law.compliance_ratio(); }) return law.compliance_ratio();
+  if (pair) return pair->compliance_ratio();
+  throw input_error(fmt::format("--kappa is required for law {} (no --body to derive it from)", law.name()));
+}
+
+template <class Law>
+void require_control(const Law& law, path_control control) {
+  if (control == path_control::displacement && !Law::has_finite_approach)
+    throw input_error(fmt::format(
+        "--control displacement: law {} has no finite approach; use --control force (or a reference depth)",
+        law.name()));
+}
+
+/// One vertex of the path as one step; errors name the file and line.
+template <class Law, class State>
+step_result step_to_vertex(const tangential_law<Law>& engine, State& st, const load_path& path, const path_vertex& v) {
+  try {
+    if (path.control == path_control::force) return engine.step_force(st, v.first, v.second);
+    if constexpr (Law::has_finite_approach) return engine.step(st, v.first, v.second);
+  } catch (const std::exception& e) {
+    throw model_error(fmt::format("{}:{}: {}", path.source, v.line, e.what()));
+  }
+  return {step_regime::stuck, 0};  // unreachable: require_control refused displacement control
+}
+
+}  // namespace elfric::cli
