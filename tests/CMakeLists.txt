@@ -12,7 +12,8 @@ add_executable(elfric_tests
   test_laws_cylinder.cpp
   test_laws_half_plane.cpp
   test_laws_winkler.cpp
-  test_laws_brush.cpp)
+  test_laws_brush.cpp
+  test_laws_tabulated.cpp)
 target_link_libraries(elfric_tests PRIVATE elfric::elfric Catch2::Catch2WithMain)
 target_compile_options(elfric_tests PRIVATE ${ELFRIC_WARNINGS})
 catch_discover_tests(elfric_tests)
@@ -22,7 +23,8 @@ add_executable(elfric_history_tests
   test_history_mindlin.cpp
   test_history_paths.cpp
   test_history_extremes.cpp
-  test_history_laws.cpp)
+  test_history_laws.cpp
+  test_history_all_laws.cpp)
 target_link_libraries(elfric_history_tests PRIVATE elfric::elfric Catch2::Catch2WithMain)
 target_compile_options(elfric_history_tests PRIVATE ${ELFRIC_WARNINGS})
 catch_discover_tests(elfric_history_tests)
