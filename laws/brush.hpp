@@ -52,6 +52,10 @@ class brush_law {
     if (z1 > z2 && z2 > 0 && profile_.height(x) < z2) return kz_ * (z1 - z2);
     return pressure(x, z1) - pressure(x, z2);
   }
+  /// ∫_0^ζ F' = 2k_z∫_0^ζ (ζ − s) a(s) ds.
+  [[nodiscard]] double force_integral(double zeta) const noexcept {
+    return 2 * kz_ * profile_.weighted_moment(1, zeta);
+  }
   [[nodiscard]] double force_difference(double z1, double z2) const noexcept {
     if (z1 >= z2) return 2 * kz_ * profile_.moment(1, z1, z2);
     return -2 * kz_ * profile_.moment(1, z2, z1);

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstddef>
 #include <memory>
+#include <numbers>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -54,6 +55,10 @@ class local_profile {
     local_profile p(kind::power);
     p.c_ = detail::require_positive(owner, "coefficient c", coefficient);
     p.n_ = detail::require_positive(owner, "exponent n", exponent);
+    p.q1_ = 1 + 1 / p.n_;
+    p.q2_ = 1 + 2 / p.n_;
+    p.w1_ = std::pow(p.c_, -1 / p.n_) / p.q1_;
+    p.w2_ = std::pow(p.c_, -2 / p.n_) / p.q2_;
     return p;
   }
   static local_profile rounded_punch(std::string_view owner, double flat, double radius) {
@@ -91,6 +96,14 @@ class local_profile {
   }
 
   [[nodiscard]] kind profile_kind() const noexcept { return kind_; }
+
+  /// The radii r > 0 where the gap f is not smooth (table rows, the rounded punch's b): the
+  /// pressure k_z(ζ − f)_+ has kinks there, which a quadrature of it must split at.
+  [[nodiscard]] std::vector<double> kinks() const {
+    if (kind_ == kind::rounded_punch) return b_ > 0 ? std::vector<double>{b_} : std::vector<double>{};
+    if (kind_ != kind::table) return {};
+    return std::vector<double>(table_->r.begin() + 1, table_->r.end());
+  }
 
   /// The gap f(|x|).
   [[nodiscard]] double height(double x) const noexcept {
@@ -145,9 +158,10 @@ class local_profile {
         if (m == 1) return ds * (s1 + s2) / T(2 * tan_);
         return ds * (s1 * s1 + s1 * s2 + s2 * s2) / T(3 * tan_ * tan_);
       case kind::power: {  // a = (s/c)^{1/n}: ∫ a^m = c^{−m/n} (s₁^q − s₂^q)/q, q = 1 + m/n
-        const T q = T(1) + T(m) / T(n_);
-        using std::pow;
-        return detail::power_difference(s1, s2, q) / (q * pow(T(c_), T(m) / T(n_)));
+        // q and c^{−m/n}/q are double coefficients of the law, so that a wider T evaluates
+        // the same function (an exponent rounded differently moves s^q by |ln s| δq).
+        const double q = m == 1 ? q1_ : q2_;
+        return detail::power_difference(s1, s2, T(q)) * T(m == 1 ? w1_ : w2_);
       }
       case kind::rounded_punch: {  // a = b + √(2Rs)
         const T k = sqrt(T(2 * r_));
@@ -176,6 +190,45 @@ class local_profile {
     return sum;
   }
 
+  /// ∫_0^{s₁} (s₁ − s) radius(s)^m ds for m = 1, 2 (the integral of the force ∫_0^{s₁} F, by parts),
+  /// in closed form: with a^m ∝ s^p, ∫(s₁ − s)s^p ds = s₁^{p+2}/((p + 1)(p + 2)).
+  [[nodiscard]] double weighted_moment(int m, double s1) const noexcept {
+    using std::sqrt, std::pow;
+    if (!(s1 > 0)) return 0.0;
+    const double s2 = s1 * s1, s52 = s2 * sqrt(s1);
+    switch (kind_) {
+      case kind::paraboloid: return m == 1 ? sqrt(2 * r_) * 4.0 / 15.0 * s52 : r_ * s2 * s1 / 3;
+      case kind::cone: return m == 1 ? s2 * s1 / (6 * tan_) : s2 * s2 / (12 * tan_ * tan_);
+      case kind::power: {
+        const double q = m == 1 ? q1_ : q2_;
+        return (m == 1 ? w1_ : w2_) * pow(s1, q + 1) / (q + 1);
+      }
+      case kind::rounded_punch: {
+        const double k = sqrt(2 * r_);
+        if (m == 1) return b_ * s2 / 2 + k * 4.0 / 15.0 * s52;
+        return b_ * b_ * s2 / 2 + 2 * b_ * k * 4.0 / 15.0 * s52 + r_ * s2 * s1 / 3;
+      }
+      case kind::table: break;
+    }
+    // (s₁ − s) a(s)^m is a polynomial of degree <= 3 on each level interval: Simpson is exact.
+    const auto& t = *table_;
+    double sum = 0, top = s1;
+    while (top > 0) {
+      std::size_t i = static_cast<std::size_t>(std::lower_bound(t.g.begin(), t.g.end(), top) - t.g.begin());
+      i = std::clamp<std::size_t>(i, 1, t.g.size() - 1);
+      const double bottom = std::max(0.0, t.g[i - 1]);
+      const double mid = 0.5 * (top + bottom);
+      auto g = [&](double s) {
+        const double a = radius_on(i, s);
+        return (s1 - s) * (m == 1 ? a : a * a);
+      };
+      sum += (top - bottom) / 6 * (g(top) + 4 * g(mid) + g(bottom));
+      top = bottom;
+      if (!(bottom > 0)) break;
+    }
+    return sum;
+  }
+
  private:
   struct table_data {
     std::vector<double> r, g;
@@ -189,6 +242,7 @@ class local_profile {
 
   kind kind_;
   double r_ = 0, tan_ = 0, c_ = 0, n_ = 0, b_ = 0;
+  double q1_ = 0, q2_ = 0, w1_ = 0, w2_ = 0;  // power: 1 + m/n and c^{−m/n}/(1 + m/n), m = 1, 2
   std::shared_ptr<const table_data> table_;
 };
 

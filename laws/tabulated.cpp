@@ -4,7 +4,7 @@
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_interp.h>
 
-#include <boost/math/quadrature/gauss_kronrod.hpp>
+#include <boost/math/quadrature/gauss.hpp>
 
 namespace elfric {
 
@@ -166,44 +166,65 @@ double tabulated_law::pressure(double r, double zeta) const noexcept {
   const auto& s = *data_;
   const std::size_t n = s.x.size();
   const double two_e = 2 * modulus_;
-  // ζ_r: where a(s) reaches r (0 when the contact starts wider than r).
-  double zr = 0.0;
-  if (s.d[0] / two_e < r)
-    zr = detail::bracketed_root<double>([&](double z) { return stiffness(z) / two_e - r; }, 0.0, zeta);
-  const double ar = zr > 0 ? stiffness(zr) / two_e : r;
-  using gk = boost::math::quadrature::gauss_kronrod<double, 21>;
+  // p = (E*/π)∫_{ζ_r}^{ζ} ds/√(a(s)² − r²) with 2E*a(s) = F'(s) = dᵢ + 2cᵢu + 3eᵢu² on segment i.
+  // ζ_r lies on segment k, the first whose end slope exceeds 2E*r (k = 0 also when the
+  // contact starts wider than r: the root then lies below 0, outside the integration range).
+  const double target = two_e * r;
+  std::size_t k = static_cast<std::size_t>(std::upper_bound(s.d.begin(), s.d.end(), target) - s.d.begin());
+  k = k == 0 ? 0 : k - 1;
+  // The root u* of 3e u² + 2c u + (d − 2E*r) on the rising branch (a' = +√disc), cancellation-free.
+  const double qa = 3 * s.e[k], qb = 2 * s.c[k], qc = s.d[k] - target;
+  const double disc = qb * qb - 4 * qa * qc;
+  bool factored = disc >= 0;
+  double ustar = 0;
+  if (factored) {
+    const double root = std::sqrt(disc);
+    ustar = qb + root > 0 ? -2 * qc / (qb + root) : (root - qb) / (2 * qa);
+    factored = std::isfinite(ustar);
+  }
+  if (!factored) ustar = -s.x[k];  // no real root (only when r < a(0⁺)): s* = 0, a(s) > r throughout
+  const double sstar = s.x[k] + ustar;
+  // With s = s* + w² every piece is smooth in w: on segment k, a − r = (u − u*)(3e(u + u*) + 2c)/(2E*)
+  // exactly, so 2w ds/√(a² − r²) = 2/√(slope (a + r)); on later segments the nearest singularity of
+  // the continued integrand lies near w = 0, so the w-ranges are graded geometrically (ratio 2:
+  // each piece sees it about one piece-width away). 20-point Gauss–Legendre per piece agrees with
+  // 30 points to 7e-15 on the Hertz table of law_samples.hpp (10 points: 9e-11 where a' jumps).
+  using rule = boost::math::quadrature::gauss<double, 20>;
   double sum = 0;
-  try {
-    // Pieces between nodes, where a(s) is a quadratic; the first starts at ζ_r, where
-    // s = ζ_r + w² and a(s) − a_r = w²[2c + 3e(u + u_r)]/(2E*) (exact factor) remove
-    // the 1/√(s − ζ_r) singularity.
-    double lo = zr;
-    bool first = zr > 0;
-    while (lo < zeta) {
-      const std::size_t i = lo >= s.x[n - 1] ? n - 1 : segment(lo);
-      const double hi = i + 1 < n ? std::min(zeta, s.x[i + 1]) : zeta;
-      if (first && i + 1 < n) {
-        const double ur = zr - s.x[i];
-        auto f = [&](double w) {
-          const double u = ur + w * w;
-          const double slope = (2 * s.c[i] + 3 * s.e[i] * (u + ur)) / two_e;
-          const double as = stiffness(s.x[i] + u) / two_e;
-          return 2 / std::sqrt(std::max(0.0, slope * (as + ar)));
-        };
-        sum += gk::integrate(f, 0.0, std::sqrt(hi - zr), 10, 1e-15);
-      } else {
-        auto f = [&](double z) {
-          const double as = stiffness(z) / two_e;
-          return 1 / std::sqrt(std::max(0.0, (as - ar) * (as + ar)));
-        };
-        sum += gk::integrate(f, lo, hi, 10, 1e-15);
-      }
-      first = false;
-      if (!(hi > lo)) break;
-      lo = hi;
+  auto graded = [&](auto f, double lo, double hi) {
+    if (!(hi > lo)) return;
+    if (lo <= 0) {
+      sum += rule::integrate(f, 0.0, hi / 2) + rule::integrate(f, hi / 2, hi);
+      return;
     }
-  } catch (...) {
-    return std::numeric_limits<double>::quiet_NaN();
+    for (double l = lo; l < hi; l *= 2) sum += rule::integrate(f, l, std::min(hi, 2 * l));
+  };
+  const double top = s.x[n - 1];
+  const double end = std::min(zeta, top);
+  for (std::size_t i = k; i + 1 < n && s.x[i] < end; ++i) {
+    const double hi = std::min(end, s.x[i + 1]);
+    const double w_lo = s.x[i] > sstar ? std::sqrt(s.x[i] - sstar) : 0.0;
+    const double w_hi = std::sqrt(std::max(0.0, hi - sstar));  // rounding may put s* a hair past hi
+    const double offset = sstar - s.x[i];  // u = offset + w²
+    const double d = s.d[i], c = s.c[i], e = s.e[i];
+    auto radius_at = [=](double u) { return (d + u * (2 * c + 3 * e * u)) / two_e; };
+    if (i == k && factored) {
+      graded([&](double w) {
+        const double u = offset + w * w;
+        const double slope = (3 * e * (u + ustar) + 2 * c) / two_e;
+        return 2 / std::sqrt(std::max(0.0, slope * (radius_at(u) + r)));
+      }, w_lo, w_hi);
+    } else {
+      graded([&](double w) {
+        const double as = radius_at(offset + w * w);
+        return 2 * w / std::sqrt(std::max(0.0, (as - r) * (as + r)));
+      }, w_lo, w_hi);
+    }
+  }
+  // Beyond the last sample a is constant: the integrand is too.
+  if (zeta > top) {
+    const double at = s.d[n - 1] / two_e;
+    sum += (zeta - top) / std::sqrt((at - r) * (at + r));
   }
   return modulus_ / std::numbers::pi * sum;
 }

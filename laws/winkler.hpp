@@ -57,6 +57,10 @@ class winkler_law {
     if (z1 > z2 && z2 > 0 && profile_.height(r) < z2) return kz_ * (z1 - z2);
     return pressure(r, z1) - pressure(r, z2);
   }
+  /// ∫_0^ζ F = πk_z∫_0^ζ (ζ − s) a(s)² ds.
+  [[nodiscard]] double force_integral(double zeta) const noexcept {
+    return std::numbers::pi * kz_ * profile_.weighted_moment(2, zeta);
+  }
   [[nodiscard]] double force_difference(double z1, double z2) const noexcept {
     if (z1 >= z2) return std::numbers::pi * kz_ * profile_.moment(2, z1, z2);
     return -std::numbers::pi * kz_ * profile_.moment(2, z2, z1);

@@ -40,6 +40,9 @@ TEST_CASE("brush: force integrals and closed forms", "[brush]") {
     const double h = 1e-6 * zeta;
     CHECK_THAT(cyl.stiffness(zeta), WithinRel((cyl.force(zeta + h) - cyl.force(zeta - h)) / (2 * h), 1e-8));
   }
+  // ∫_0^ζ F' = 2kz[bζ²/2 + (4/15)√(2R)ζ^{5/2}]
+  CHECK_THAT(punch.force_integral(0.3),
+             WithinRel(2 * kz * (b * 0.09 / 2 + 4.0 / 15.0 * std::sqrt(2 * r) * std::pow(0.3, 2.5)), 1e-15));
   // rounded punch: contact starts at a = b with dF'/dζ = 2kz b
   CHECK_THAT(punch.contact_radius(1e-30), WithinRel(b, 1e-14));
   CHECK_THAT(punch.stiffness(1e-30), WithinRel(2 * kz * b, 1e-14));

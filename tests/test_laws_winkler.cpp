@@ -59,6 +59,9 @@ TEST_CASE("winkler: force integrals and closed forms", "[winkler]") {
     }
   }
   CHECK(par.compliance_ratio() == kz / kx);
+  // ∫_0^ζ F = πkzRζ³/3 (paraboloid), πkzζ⁴/(12tan²θ) (cone)
+  CHECK_THAT(par.force_integral(0.7), WithinRel(std::numbers::pi * kz * r * std::pow(0.7, 3) / 3, 1e-15));
+  CHECK_THAT(cone.force_integral(0.7), WithinRel(std::numbers::pi * kz * std::pow(0.7, 4) / (12 * std::pow(std::tan(th), 2)), 1e-14));
 }
 
 // Power law, n → ∞: the flat punch of radius c^{−1/n} → 1, F/(πkzζa²) = n/(n+2) → 1.
