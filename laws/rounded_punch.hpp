@@ -66,9 +66,12 @@ class rounded_punch_law {
   }
   [[nodiscard]] double pressure(double r, double zeta) const noexcept {
     r = std::abs(r);
-    const double a = contact_radius(zeta);
-    if (!(r < a)) return 0.0;
-    return modulus_ / (std::numbers::pi * r_) * shape_integral(r, a);
+    if (!(zeta > 0)) return 0.0;
+    // the excess t = a − b from the root, not from a rounded: near a → b one ulp of a moves
+    // ζ(a) by ~ulp(b)·3/(2t) relative (7e-13 at t = 5e-4 b), and ∫p dA = F(a) would follow
+    const double t = excess(zeta);
+    if (!(r < b_ + t)) return 0.0;
+    return modulus_ / (std::numbers::pi * r_) * shape_integral(r, t);
   }
   /// Inside the smaller contact: (E*/π)∫_{ζ₂}^{ζ₁} dζ/√(a(ζ)² − r²) (the flat-punch
   /// increments), in ζ so that the exact levels keep the width; graded Gauss towards
@@ -95,6 +98,17 @@ class rounded_punch_law {
     const double f_hi = force(hi), f_lo = force(lo);
     if (f_lo <= f_hi / 16) return sign * (f_hi - f_lo);
     return sign * detail::graded_gauss([&](double s) { return stiffness(s); }, lo, hi);
+  }
+  /// ∫_0^ζ F ds = ∫_b^a F(x) ζ'(x) dx with ζ'(x) = G(x)/R (the MDR slope g₁'), in
+  /// x = b + w²: F ~ w³ and G ~ w there and the integrand is analytic in w (no root solve
+  /// per node, unlike an integral over ζ).
+  [[nodiscard]] double force_integral(double zeta) const noexcept {
+    if (!(zeta > 0)) return 0.0;
+    auto f = [&](double w) {
+      const double t = w * w;
+      return 2 * w * force_of(t, depth_of_excess(t)) * shape(t * (2 * b_ + t)) / r_;
+    };
+    return unit_integrate(f, std::sqrt(excess(zeta)));
   }
   /// ζ(F): F(t) = F solved in t = a − b, then ζ = ζ(a).
   [[nodiscard]] double approach(double force) const noexcept {
@@ -143,24 +157,45 @@ class rounded_punch_law {
     const double s = std::sqrt(std::max(0.0, x2b2));
     return 2 * s - b_ * std::atan2(s, b_);
   }
-  /// ∫_{max(r,b)}^{a} G(x)/√(x² − r²) dx. For r < b, x = b + w² (G ~ √(x − b) becomes
-  /// smooth); for r >= b, x = r + w² (1/√(x − r) becomes 2/√(2r + w²)). Adaptive
-  /// Gauss–Kronrod 21 on the smooth integrand (no tanh–sinh: its abscissae lose accuracy
-  /// on the very short ranges of a → b).
-  double shape_integral(double r, double a) const noexcept {
-    using gk = boost::math::quadrature::gauss_kronrod<double, 21>;
+  /// ∫_{max(r,b)}^{b+t} G(x)/√(x² − r²) dx. For r < b, x = b + w² (G ~ √(x − b) becomes
+  /// smooth); for r >= b, x = r + w² (1/√(x − r) becomes 2/√(2r + w²)). The other factor
+  /// (1/√(x − r), resp. √(x − b)) still has a corner of width √δ in w, δ = |b − r|:
+  /// w = √δ sinh u makes the integrand analytic in u. Adaptive Gauss–Kronrod 21 (no
+  /// tanh–sinh: its abscissae lose accuracy on the very short ranges of a → b), see
+  /// unit_integrate.
+  double shape_integral(double r, double t) const noexcept {
+    const double delta = std::abs(b_ - r), sd = std::sqrt(delta);
     if (r < b_) {
+      auto f = [&](double u) {
+        const double w = sd * std::sinh(u), w2 = w * w;  // dw = √(δ + w²) du
+        return 2 * w * shape(w2 * (2 * b_ + w2)) / std::sqrt(b_ + r + w2);
+      };
+      return unit_integrate(f, std::asinh(std::sqrt(t) / sd));
+    }
+    const double top = std::sqrt(std::max(0.0, t - (r - b_)));  // r − b exact near b
+    if (delta == 0) {
       auto f = [&](double w) {
         const double w2 = w * w;
-        return 2 * w * shape(w2 * (2 * b_ + w2)) / std::sqrt((b_ - r + w2) * (b_ + r + w2));
+        return 2 * shape(w2 * (2 * r + w2)) / std::sqrt(2 * r + w2);
       };
-      return gk::integrate(f, 0.0, std::sqrt(a - b_), 10, 1e-15);
+      return unit_integrate(f, top);
     }
-    auto f = [&](double w) {
-      const double w2 = w * w;
-      return 2 * shape((r - b_ + w2) * (r + b_ + w2)) / std::sqrt(2 * r + w2);
+    auto f = [&](double u) {
+      const double w = sd * std::sinh(u), w2 = w * w, root = sd * std::cosh(u);  // √(δ + w²)
+      return 2 * shape(root * root * (r + b_ + w2)) / std::sqrt(2 * r + w2) * root;
     };
-    return gk::integrate(f, 0.0, std::sqrt(a - r), 10, 1e-15);
+    return unit_integrate(f, std::asinh(top / sd));
+  }
+  /// ∫_0^top f by adaptive GK 21 on [0, 1] (u = top·v): Boost 1.74 compares the [−1, 1]
+  /// error estimate, unscaled, with tol × the scaled integral, so on a short range the
+  /// effective tolerance shrinks with the range and the depth is always exhausted (4e4
+  /// evaluations at a = 1.001b instead of 21–105, measured). 1e-13 bounds |K21 − G10|,
+  /// i.e. the G10 error; the K21 value returned is far more accurate on these analytic
+  /// integrands (same values as at 1e-15 to <= 1e-15, measured).
+  template <class F>
+  static double unit_integrate(F f, double top) noexcept {
+    using gk = boost::math::quadrature::gauss_kronrod<double, 21>;
+    return top * gk::integrate([&](double v) { return f(top * v); }, 0.0, 1.0, 10, 1e-13);
   }
   double modulus_, b_, r_;
 };

@@ -98,8 +98,11 @@ class rounded_punch_2d_law {
     const double p_hi = force(hi), p_lo = force(lo);
     if (p_lo <= p_hi / 16) return sign * (p_hi - p_lo);
     if (b_ == 0) return sign * (std::numbers::pi * modulus_ / (4 * r_)) * ((hi - lo) * (hi + lo));
-    // in a itself (exact limits), graded towards the branch point a = b of ψ
-    const double sum = detail::graded_gauss([&](double t) { return stiffness(t); }, lo, hi, b_);
+    // in the excess u = a − b (exact limits for a <= 2b), graded towards the branch point
+    // u = 0 of ψ: nodes placed in a itself carry ulp(a) errors that ψ ~ √u amplifies by
+    // a/(2u) (measured 6e-14 at a = 1.001b), nodes in u do not
+    auto k = [&](double u) { return modulus_ / r_ * (b_ + u) * std::atan2(std::sqrt(u * (2 * b_ + u)), b_); };
+    const double sum = detail::graded_gauss(k, lo - b_, hi - b_, 0.0);
     return sign * sum;
   }
   /// a(P): P(t) = P in t = a − b; P(a) <= the cylinder's πE*a²/(4R) gives the lower end.
@@ -122,24 +125,33 @@ class rounded_punch_2d_law {
     return atan2(sqrt((a - T(b_)) * (a + T(b_))), T(b_));
   }
   /// p = (1/π)∫_{max(x,b)}^{a} P'(t)/√(t² − x²) dt, P' = E* t ψ(t)/R: for x < b in
-  /// t = b + w² (ψ ~ √(t − b) becomes smooth), for x >= b in t = x + w²; adaptive GK 21.
+  /// t = b + w² (ψ ~ √(t − b) becomes smooth), for x >= b in t = x + w². The other factor
+  /// (1/√(t − x), resp. √(t − b) in ψ) keeps a corner of width √δ in w, δ = |b − x|:
+  /// w = √δ sinh u makes the integrand analytic in u. Adaptive GK 21, see unit_integrate.
   double increment_integral(double x, double a) const noexcept {
-    using gk = boost::math::quadrature::gauss_kronrod<double, 21>;
     const double c = modulus_ / (std::numbers::pi * r_);
+    const double delta = std::abs(b_ - x), sd = std::sqrt(delta);
     if (x < b_) {
-      auto f = [&](double w) {
-        const double w2 = w * w, t = b_ + w2;
+      auto f = [&](double u) {
+        const double w = sd * std::sinh(u), w2 = w * w, t = b_ + w2;  // dw = √(δ + w²) du
         const double ps = std::atan2(w * std::sqrt(2 * b_ + w2), b_);
-        return 2 * w * t * ps / std::sqrt((b_ - x + w2) * (b_ + x + w2));
+        return 2 * w * t * ps / std::sqrt(b_ + x + w2);
       };
-      return c * gk::integrate(f, 0.0, std::sqrt(a - b_), 10, 1e-15);
+      return c * unit_integrate(f, std::asinh(std::sqrt(a - b_) / sd));
     }
-    auto f = [&](double w) {
-      const double w2 = w * w, t = x + w2;
-      const double ps = std::atan2(std::sqrt((x - b_ + w2) * (t + b_)), b_);
-      return 2 * t * ps / std::sqrt(2 * x + w2);
+    if (delta == 0) {
+      auto f = [&](double w) {
+        const double w2 = w * w, t = x + w2;
+        return 2 * t * std::atan2(w * std::sqrt(t + b_), b_) / std::sqrt(2 * x + w2);
+      };
+      return c * unit_integrate(f, std::sqrt(a - x));
+    }
+    auto f = [&](double u) {
+      const double w = sd * std::sinh(u), w2 = w * w, t = x + w2, root = sd * std::cosh(u);  // √(δ + w²)
+      const double ps = std::atan2(root * std::sqrt(t + b_), b_);
+      return 2 * t * ps / std::sqrt(2 * x + w2) * root;
     };
-    return c * gk::integrate(f, 0.0, std::sqrt(a - x), 10, 1e-15);
+    return c * unit_integrate(f, std::asinh(std::sqrt(a - x) / sd));
   }
   /// (1/π)∫_{a₂}^{a₁} P'(t)/√(t² − x²) dt (x < a₂) in t itself, graded towards max(x, b).
   double increment_difference(double x, double a2, double a1) const noexcept {
@@ -147,6 +159,17 @@ class rounded_punch_2d_law {
     return detail::graded_gauss(f, a2, a1, std::max(x, b_)) / std::numbers::pi;
   }
 
+  /// ∫_0^top f by adaptive GK 21 on [0, 1] (u = top·v): Boost 1.74 compares the [−1, 1]
+  /// error estimate, unscaled, with tol × the scaled integral, so on a short range the
+  /// effective tolerance shrinks with the range and the depth is always exhausted (4e4
+  /// evaluations at a = 1.001b instead of 21–105, measured). 1e-13 bounds |K21 − G10|,
+  /// i.e. the G10 error; the K21 value returned is far more accurate on these analytic
+  /// integrands (same values as at 1e-15 to <= 1e-15, measured).
+  template <class F>
+  static double unit_integrate(F f, double top) noexcept {
+    using gk = boost::math::quadrature::gauss_kronrod<double, 21>;
+    return top * gk::integrate([&](double v) { return f(top * v); }, 0.0, 1.0, 10, 1e-13);
+  }
   double modulus_, b_, r_;
 };
 

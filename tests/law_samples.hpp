@@ -73,6 +73,8 @@ struct law_samples<rounded_punch_law> {
   static std::vector<double> lambdas(const rounded_punch_law& l) {
     return l.flat_radius() == 5.0 ? std::vector<double>{1e-6, 1e-3, 0.01, 0.1} : std::vector<double>{1e-6, 1e-3, 0.1, 1, 3};
   }
+  // corner junction r = b: p is bounded there but its slope is log-singular (closed_forms.md §2b)
+  static std::vector<double> pressure_breaks(const rounded_punch_law& l, double) { return {l.flat_radius()}; }
 };
 
 // λ = half-width a > b. The grid keeps (a − b) >= 0.1 b so that the contract's central
@@ -80,10 +82,14 @@ struct law_samples<rounded_punch_law> {
 template <>
 struct law_samples<rounded_punch_2d_law> {
   static std::vector<rounded_punch_2d_law> make() { return {{1.0, 1.0, 10.0}, {666.7, 5.0, 80.0}, {1.0, 0.0, 2.0}}; }
+  // F = 0 up to a = b, then ∝ (a − b)^{3/2}
+  static std::vector<double> force_breaks(const rounded_punch_2d_law& l) { return {l.flat_half_width()}; }
   static std::vector<double> lambdas(const rounded_punch_2d_law& l) {
     const double b = l.flat_half_width() > 0 ? l.flat_half_width() : 1.0;
     return {1.15 * b, 1.5 * b, 3 * b, 10 * b};
   }
+  // corner junction x = b: p ~ (x − b) ln|x − b|, a log-singular slope (closed_forms.md §2a)
+  static std::vector<double> pressure_breaks(const rounded_punch_2d_law& l, double) { return {l.flat_half_width()}; }
 };
 
 template <>
@@ -104,6 +110,10 @@ struct law_samples<half_plane_law> {
   static std::vector<double> lambdas(const half_plane_law& l) {
     return l.initial_half_width() > 0 ? std::vector<double>{0.6, 0.8, 1.3, 4} : std::vector<double>{0.05, 0.3, 1, 3};
   }
+  // p has (x − sⱼ) ln|x − sⱼ| at every knot of h'
+  static std::vector<double> pressure_breaks(const half_plane_law& l, double) { return l.profile().breakpoints(); }
+  // P(a) has an (a − sⱼ)^{3/2} branch at every knot
+  static std::vector<double> force_breaks(const half_plane_law& l) { return l.profile().breakpoints(); }
 };
 
 template <>
@@ -115,6 +125,8 @@ struct law_samples<winkler_law> {
             {local_profile::power("winkler", 2.0, 3.0), 1.0, 1.0},
             {local_profile::table("winkler", {0.0, 0.5, 1.0, 2.0}, {0.0, 0.0, 0.15, 0.7}), 2.0, 1.0}};
   }
+  // p = kz(ζ − f)_+ has a kink wherever the gap has (table rows).
+  static std::vector<double> pressure_breaks(const winkler_law& l, double) { return l.profile().kinks(); }
 };
 
 template <>
@@ -124,6 +136,8 @@ struct law_samples<brush_law> {
             {local_profile::rounded_punch("brush", 1.0, 10.0), 3.0, 1.0},
             {local_profile::table("brush", {0.0, 0.3, 1.0}, {0.0, 0.02, 0.5}), 1.0, 1.0}};
   }
+  // p = kz(ζ − h)_+ has a kink wherever the gap has (the punch's b, table rows).
+  static std::vector<double> pressure_breaks(const brush_law& l, double) { return l.profile().kinks(); }
 };
 
 // Hertz (E* = 1, R = 1) sampled at ζ = 0.05, 0.1, ..., 2; the grid includes the linear
@@ -138,7 +152,16 @@ struct law_samples<tabulated_law> {
     }
     return {{1.0, z, f}};
   }
-  static std::vector<double> lambdas(const tabulated_law&) { return {1e-3, 0.03, 0.3, 1.234, 2.5}; }
+  // Off the knots 0.05 i: the interpolant is only C¹, so F'' jumps at a knot and the
+  // central difference there would measure the average of two one-sided slopes' changes.
+  static std::vector<double> lambdas(const tabulated_law&) { return {1e-3, 0.03, 0.325, 1.234, 2.5}; }
+  // a(s) = F'(s)/(2E*) has a kink at each knot, so p(r) has a √-kink at r = a(knot).
+  static std::vector<double> pressure_breaks(const tabulated_law& l, double lambda) {
+    std::vector<double> out;
+    for (std::size_t i = 0; i < l.sample_approaches().size() && l.sample_approaches()[i] < lambda; ++i)
+      out.push_back(l.sample_slopes()[i] / (2 * l.effective_modulus()));
+    return out;
+  }
 };
 
 // ν = 0.3 for both bodies (χ = 2·0.3·1.3/E with E = 2(1 − ν²)·E*), d = 10.
@@ -159,6 +182,10 @@ struct law_samples<with_reference_depth<rounded_punch_2d_law>> {
     return {{rounded_punch_2d_law(1.0, 1.0, 10.0), 20.0, sample_lateral_compliance(1.0)}};
   }
   static std::vector<double> lambdas(const with_reference_depth<rounded_punch_2d_law>&) { return {0.01, 0.05, 0.3}; }
+  // the corner x = b, where p has (x − b) ln|x − b|
+  static std::vector<double> pressure_breaks(const with_reference_depth<rounded_punch_2d_law>& l, double) {
+    return {l.base().flat_half_width()};
+  }
 };
 template <>
 struct law_samples<with_reference_depth<half_plane_law>> {
@@ -167,6 +194,15 @@ struct law_samples<with_reference_depth<half_plane_law>> {
              sample_lateral_compliance(1.0)}};
   }
   static std::vector<double> lambdas(const with_reference_depth<half_plane_law>&) { return {0.005, 0.02, 0.2}; }
+  static std::vector<double> pressure_breaks(const with_reference_depth<half_plane_law>& l, double) {
+    return l.base().profile().breakpoints();
+  }
+  // F(ζ) has a branch where a(ζ) crosses a knot: at ζ(sⱼ)
+  static std::vector<double> force_breaks(const with_reference_depth<half_plane_law>& l) {
+    std::vector<double> out;
+    for (double s : l.base().profile().breakpoints()) out.push_back(l.approach_at_half_width(s));
+    return out;
+  }
 };
 
 /// Every law the contract test runs over (at least every alternative of any_law).
@@ -174,6 +210,15 @@ using all_laws = std::tuple<hertz_law, power_law, cone_law, flat_punch_law, roun
                             rounded_punch_2d_law, cylinder_law, half_plane_law, winkler_law, brush_law,
                             tabulated_law, with_reference_depth<cylinder_law>,
                             with_reference_depth<rounded_punch_2d_law>, with_reference_depth<half_plane_law>>;
+
+/// Load-parameter values where F itself is not smooth (quadratures of F split there).
+template <class L>
+std::vector<double> sample_force_breaks(const L& law) {
+  if constexpr (requires { law_samples<L>::force_breaks(law); })
+    return law_samples<L>::force_breaks(law);
+  else
+    return {};
+}
 
 /// The load-parameter grid for one sample: the trait's own, else decades around 1.
 template <class L>

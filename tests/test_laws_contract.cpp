@@ -24,6 +24,7 @@
 using namespace elfric;
 using elfric::test::all_laws;
 using elfric::test::law_samples;
+using elfric::test::sample_force_breaks;
 using elfric::test::sample_lambdas;
 using Catch::Matchers::WithinAbs;
 using Catch::Matchers::WithinRel;
@@ -211,13 +212,20 @@ TEMPLATE_LIST_TEST_CASE("contract: pressure increases with lambda on the contact
   }
 }
 
-// ∫_0^λ F: adaptive Gauss–Kronrod on a smooth power of λ converges to ~1e-16; 1e-12.
+// ∫_0^λ F: adaptive Gauss–Kronrod on a smooth power of λ converges to ~1e-16; 1e-12. Split
+// where F is not smooth (force_breaks: e.g. the 2D rounded punch, F ∝ (a − b)^{3/2} from a = b).
 TEMPLATE_LIST_TEST_CASE("contract: force_integral is the integral of force", "[contract]", all_laws) {
   for (const TestType& law : law_samples<TestType>::make()) {
     for (double lambda : sample_lambdas(law)) {
       INFO(describe(law, lambda));
-      const double q = boost::math::quadrature::gauss_kronrod<double, 61>::integrate(
-          [&](double z) { return law.force(z); }, 0.0, lambda, 10, 1e-15);
+      std::vector<double> cuts{0.0};
+      for (double b : sample_force_breaks(law))
+        if (b > 0 && b < lambda) cuts.push_back(b);
+      cuts.push_back(lambda);
+      double q = 0;
+      for (std::size_t k = 0; k + 1 < cuts.size(); ++k)
+        q += boost::math::quadrature::gauss_kronrod<double, 61>::integrate(
+            [&](double z) { return law.force(z); }, cuts[k], cuts[k + 1], 10, 1e-15);
       CHECK_THAT(force_integral(law, lambda), WithinRel(q, 1e-12));
     }
   }

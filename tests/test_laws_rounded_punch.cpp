@@ -28,14 +28,11 @@ double force_from_pressure(const rounded_punch_law& law, double zeta) {
   const double a = law.contact_radius(zeta), b = law.flat_radius();
   auto f = [&](double r) { return 2 * std::numbers::pi * r * law.pressure(r, zeta); };
   // split at r = b, where the slope of p is log-singular; tanh–sinh absorbs the end
-  // behaviours (√ at r = a, r ln r at r = b) and needs few pressure evaluations
-  // near a → b, p peaks within ~(a − b) of r = b: that strip goes to Gauss–Kronrod
-  boost::math::quadrature::tanh_sinh<double> rule;
-  using gk = boost::math::quadrature::gauss_kronrod<double, 31>;
+  // behaviours (√ at r = a, r ln r at r = b) with few pressure evaluations (each is itself
+  // a quadrature); 8 refinement levels bound the cost
+  static boost::math::quadrature::tanh_sinh<double> rule(8);
   if (b == 0) return rule.integrate(f, 0.0, a, 1e-14);
-  const double strip = std::min(b, 20 * (a - b));
-  return (strip < b ? rule.integrate(f, 0.0, b - strip, 1e-14) : 0.0) + gk::integrate(f, b - strip, b, 3, 1e-14) +
-         gk::integrate(f, b, a, 3, 1e-14);
+  return rule.integrate(f, 0.0, b, 1e-14) + rule.integrate(f, b, a, 1e-14);
 }
 }  // namespace
 
@@ -64,8 +61,8 @@ TEST_CASE("rounded punch: spot value at a = 2b", "[rounded-punch]") {
 }
 
 TEST_CASE("rounded punch: force is the integral of the pressure", "[rounded-punch]") {
-  // GK-31 adaptive split at r = b converges to ~1e-15; the pressure's own tanh–sinh error
-  // is below 1e-14 (measured: worst 3e-15 here), so 1e-13.
+  // tanh–sinh split at r = b converges to ~1e-15; the pressure's own Gauss–Kronrod error
+  // is below 1e-14 (measured: worst 5e-15 here), so 1e-13.
   for (const auto& law : {rounded_punch_law(1.0, 1.0, 10.0), rounded_punch_law(666.7, 5.0, 80.0)}) {
     for (double zeta : {1e-3, 0.05, 0.5}) {
       INFO("b = " << law.flat_radius() << ", zeta = " << zeta);

@@ -1,4 +1,5 @@
 // Plane-strain rounded flat punch (Ciavarella, Hills & Monno 1998; closed_forms.md §2a): spot values, limits, checks.
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -7,6 +8,7 @@
 #include <boost/math/quadrature/tanh_sinh.hpp>
 
 #include <elfric/laws/cylinder.hpp>
+#include <elfric/laws/law_access.hpp>
 #include <elfric/laws/rounded_punch_2d.hpp>
 
 using namespace elfric;
@@ -18,12 +20,10 @@ using gk = boost::math::quadrature::gauss_kronrod<double, 31>;
 double force_from_pressure(const rounded_punch_2d_law& law, double a) {
   const double b = law.flat_half_width();
   auto f = [&](double x) { return 2 * law.pressure(x, a); };
-  boost::math::quadrature::tanh_sinh<double> rule;  // √ at x = a, x ln x at x = b: end behaviours
+  // √ at x = a, (x − b) ln|x − b| at x = b: end behaviours of tanh–sinh pieces split at b
+  static boost::math::quadrature::tanh_sinh<double> rule(10);
   if (b == 0) return rule.integrate(f, 0.0, a, 1e-14);
-  // near a → b, p peaks within ~(a − b) of x = b: that strip goes to Gauss–Kronrod
-  const double strip = std::min(b, 20 * (a - b));
-  return (strip < b ? rule.integrate(f, 0.0, b - strip, 1e-14) : 0.0) + gk::integrate(f, b - strip, b, 3, 1e-14) +
-         gk::integrate(f, b, a, 3, 1e-14);
+  return rule.integrate(f, 0.0, b, 1e-14) + rule.integrate(f, b, a, 1e-14);
 }
 /// The exact increment form p = (1/π)∫_{max(x,b)}^{a} P'(t)/√(t² − x²) dt, by GK in t = x + w²
 /// (independent of the factored closed form).
@@ -34,7 +34,10 @@ double pressure_by_increments(const rounded_punch_2d_law& law, double x, double 
     const double t = lo + w * w;
     return 2 * w * law.stiffness(t) / std::sqrt((gap + w * w) * (t + x));
   };
-  return gk::integrate(f, 0.0, std::sqrt(a - lo), 15, 1e-15) / std::numbers::pi;
+  // on [0, 1] (w = top·v): Boost 1.74 compares the unscaled [−1, 1] error estimate with
+  // tol × the scaled integral, so a short range would exhaust the depth
+  const double top = std::sqrt(a - lo);
+  return top * gk::integrate([&](double v) { return f(top * v); }, 0.0, 1.0, 15, 1e-15) / std::numbers::pi;
 }
 }  // namespace
 
@@ -49,7 +52,7 @@ TEST_CASE("rounded punch 2d: spot value at a = 2b", "[rounded-punch-2d]") {
   CHECK(law.pressure(0.2, 1.0) == 0.0);
 }
 
-// Bounded pressure, GK-31 split at x = b: 1e-14 (measured ~1e-16).
+// Bounded pressure, tanh–sinh split at x = b: 1e-13 (measured <= 2e-15 for a/b >= 1.15).
 TEST_CASE("rounded punch 2d: force is the integral of the pressure", "[rounded-punch-2d]") {
   for (const auto& law : {rounded_punch_2d_law(1.0, 1.0, 10.0), rounded_punch_2d_law(666.7, 5.0, 80.0)}) {
     const double b = law.flat_half_width();
@@ -172,6 +175,23 @@ TEST_CASE("rounded punch 2d: force and pressure differences without cancellation
       const double dp = law.pressure_difference(x, a1, a2);
       CHECK(dp >= 0);
       if (rel >= 1e-4) CHECK_THAT(dp, WithinRel(law.pressure(x, a1) - law.pressure(x, a2), 1e-8));
+    }
+  }
+}
+
+// ∫_b^a P da' in closed form (a' = b sec ψ, ∫ by parts with ∫sec³):
+// (E*/(6R))[ψa³ − 2abs + b³ asinh(s/b)], s = √(a² − b²) (b = 0: πE*a³/(12R), the cylinder's).
+// Its leading terms cancel to O(ψ⁵) against O(ψ): ~ε/ψ⁴ relative, <= 2e-15 at a >= 1.15b,
+// hence 1e-13. The kink of P at a = b (P ~ (a − b)^{3/2}) is the reason for a closed form:
+// an unsplit quadrature over [0, a] is off by 2.4e-11 at a = 1.15b (measured).
+TEST_CASE("rounded punch 2d: force_integral is the closed-form integral of P", "[rounded-punch-2d]") {
+  for (const auto& law : {rounded_punch_2d_law(1.0, 1.0, 10.0), rounded_punch_2d_law(666.7, 5.0, 80.0)}) {
+    const double b = law.flat_half_width(), e = law.effective_modulus(), r = law.corner_radius();
+    for (double a : {1.15 * b, 1.5 * b, 3 * b, 10 * b}) {
+      const double s = std::sqrt((a - b) * (a + b)), psi = std::atan2(s, b);
+      const double closed = e / (6 * r) * (psi * a * a * a - 2 * a * s * b + b * b * b * std::asinh(s / b));
+      INFO("b = " << b << ", a/b = " << a / b);
+      CHECK_THAT(force_integral(law, a), WithinRel(closed, 1e-13));
     }
   }
 }
