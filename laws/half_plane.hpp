@@ -55,6 +55,61 @@ class piecewise_linear_slope {
     }
     return sum;
   }
+  /// ∫_0^λ (∫_0^a s h'(s)/√(a² − s²) ds) da = ∫_0^λ s h'(s) acosh(λ/s) ds (order swapped), per
+  /// segment with ∫s·acosh = (s²/2)acosh − (λ/2)√(λ² − s²) and
+  /// ∫s²·acosh = (s³/3)acosh + (λ/6)[λ² asin(s/λ) − s√(λ² − s²)]; long double for the differences.
+  [[nodiscard]] double moment_integral(double lambda) const noexcept {
+    using ld = long double;
+    const auto& d = *d_;
+    const ld l = lambda;
+    auto root = [&](ld s) { return std::sqrt((l - s) * (l + s)); };
+    auto ach = [&](ld s) { return s > 0 ? std::log((l + root(s)) / s) : ld(0); };  // acosh(λ/s)
+    auto g1 = [&](ld s) { return s * s / 2 * ach(s) - l / 2 * root(s); };
+    auto g2 = [&](ld s) { return s * s * s / 3 * ach(s) + l / 6 * (l * l * std::asin(std::min(ld(1), s / l)) - s * root(s)); };
+    ld sum = 0;
+    for (std::size_t k = 0; k + 1 < d.x.size(); ++k) {
+      const ld lo = d.x[k];
+      if (!(lo < l)) break;
+      const bool last = k + 2 == d.x.size();
+      const ld hi = (last || !(ld(d.x[k + 1]) < l)) ? l : ld(d.x[k + 1]);
+      const ld beta = ld(d.v[k + 1] - d.v[k]) / ld(d.x[k + 1] - d.x[k]);
+      const ld alpha = ld(d.v[k]) - beta * lo;
+      sum += alpha * (g1(hi) - g1(lo)) + beta * (g2(hi) - g2(lo));
+    }
+    return static_cast<double>(sum);
+  }
+  /// p(x) from the inversion integral done per segment (∫ds/((s − x)√(a² − s²)) =
+  /// −ln|(a² − xs + √(a² − x²)√(a² − s²))/(s − x)|/√(a² − x²)), summed by parts over the
+  /// knots sⱼ < a so that the logs that diverge at x = sⱼ appear as (sⱼ − x)ln|sⱼ − x| (Dⱼ = jump of h''):
+  ///   p = (E*/(2π)){2c Σ βₖ Δasinₖ + 2h'(0) ln((a + c)/|x|)
+  ///        + Σ Dⱼ[(sⱼ − x)(ln|sⱼ − x| − ln(N₊/a)) + (sⱼ + x)(ln(sⱼ + x) − ln(N₋/a))]},
+  /// c = √(a² − x²), N± = a² ∓ x sⱼ + c√(a² − sⱼ²).  Returns the braces.
+  [[nodiscard]] double pressure_bracket(double x, double a) const noexcept {
+    using std::atan2, std::log, std::sqrt;
+    const auto& d = *d_;
+    const double c = sqrt((a - x) * (a + x));
+    double sum = 0, slopes = 0;
+    auto xlog = [](double u) { return u == 0 ? 0.0 : u * log(std::abs(u)); };
+    for (std::size_t k = 0; k + 1 < d.x.size(); ++k) {
+      const double lo = d.x[k];
+      if (!(lo < a)) break;
+      const bool last = k + 2 == d.x.size();
+      const double hi = (last || !(d.x[k + 1] < a)) ? a : d.x[k + 1];
+      const double beta = (d.v[k + 1] - d.v[k]) / (d.x[k + 1] - d.x[k]);
+      const double c_lo = sqrt((a - lo) * (a + lo)), c_hi = sqrt((a - hi) * (a + hi));
+      slopes += beta * atan2(hi * c_lo - lo * c_hi, c_hi * c_lo + hi * lo);
+      if (k > 0) {  // the knot lo = sⱼ, jump Dⱼ of h''
+        const double prev = (d.v[k] - d.v[k - 1]) / (d.x[k] - d.x[k - 1]);
+        const double jump = beta - prev;
+        if (jump != 0) {
+          const double n_plus = (a * a - x * lo + c * c_lo) / a, n_minus = (a * a + x * lo + c * c_lo) / a;
+          sum += jump * (xlog(lo - x) - (lo - x) * log(n_plus) + xlog(lo + x) - (lo + x) * log(n_minus));
+        }
+      }
+    }
+    if (d.v[0] != 0) sum += 2 * d.v[0] * log((a + c) / x);
+    return 2 * c * slopes + sum;
+  }
   /// d/da of the moment: h'(0) + a ∫_0^{π/2} h''(a sin φ) dφ = h'(0) + a Σ βₖ [asin(·/a)]ₖ.
   template <class T>
   [[nodiscard]] T moment_derivative(T a) const noexcept {
@@ -202,6 +257,9 @@ class basic_half_plane_law {
   [[nodiscard]] double pressure(double x, double a) const noexcept {
     x = std::abs(x);
     if (!(a > profile_.flat_half_width()) || !(x < a)) return 0.0;
+    if constexpr (requires { profile_.pressure_bracket(x, a); }) {
+      return std::max(0.0, modulus_ / (2 * std::numbers::pi) * profile_.pressure_bracket(x, a));
+    }
     const double hx = profile_.slope(x), cx = profile_.curvature(x);
     auto quotient = [&](double phi) {
       const double s = a * std::sin(phi);
@@ -213,6 +271,12 @@ class basic_half_plane_law {
     cuts.push_back(std::asin(x / a));
     const double integral = detail::split_integral(quotient, cuts, -std::numbers::pi / 2, std::numbers::pi / 2);
     return std::max(0.0, modulus_ / (2 * std::numbers::pi) * std::sqrt((a - x) * (a + x)) * integral);
+  }
+  /// ∫_0^λ P(a) da: the profile's exact moment integral, else the law_access fallback.
+  [[nodiscard]] double force_integral(double lambda) const noexcept
+    requires requires(const Profile& p) { p.moment_integral(1.0); }
+  {
+    return lambda > 0 ? modulus_ * profile_.moment_integral(lambda) : 0.0;
   }
   /// P(a₁) − P(a₂): the plain difference when P(a₂) <= P(a₁)/16, else ∫ dP/da split at the
   /// breakpoints, graded Gauss towards each piece's left node.

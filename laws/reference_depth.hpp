@@ -2,8 +2,10 @@
 #pragma once
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <string_view>
+#include <type_traits>
 #include <vector>
 
 #include <boost/math/quadrature/gauss.hpp>
@@ -62,41 +64,65 @@ class with_reference_depth {
     if constexpr (requires { law_.reference_approach(a, T(d_), T(chi_)); }) {
       return law_.reference_approach(a, T(d_), T(chi_));
     } else {
-      std::vector<double> nodes{static_cast<double>(a0)};
-      if constexpr (requires { law_.profile().breakpoints(); })
-        for (double x : law_.profile().breakpoints())
-          if (x > nodes.front() && T(x) < a) nodes.push_back(x);
-      std::sort(nodes.begin(), nodes.end());
-      T sum = T(0);
-      for (std::size_t k = 0; k < nodes.size(); ++k) {
-        const T left = T(nodes[k]);
-        const T right = k + 1 < nodes.size() ? T(nodes[k + 1]) : a;
-        const double gap = k > 0 ? nodes[k] - nodes[k - 1] : nodes[k];  // to the previous singularity
-        sum += piece(left, right, gap);
-      }
-      return sum;
+      return weighted_approach_integral(a, [](T) { return T(1); });
     }
   }
-  /// a(ζ), the root of ζ(a) = ζ.
+  /// a(ζ), the root of ζ(a) = ζ: safeguarded Newton in double, then (for a wider T) Newton
+  /// steps in T from the double root (quadratic: one or two steps reach T's precision).
   template <class T>
   [[nodiscard]] T contact_radius(T zeta) const noexcept {
     if (!(zeta > 0)) return T(0);
-    const T a0 = T(law_.initial_half_width());
-    T hi = a0 > 0 ? T(2) * a0 : T(d_);
-    auto f = [&](T a) { return T(approach_at_half_width(a) - zeta); };
-    while (f(hi) < 0 && hi < T(1e300)) hi *= 2;
-    return detail::bracketed_root<T>(f, a0, hi);
+    if constexpr (std::is_same_v<T, double>) {
+      return double_root(zeta);
+    } else {
+      using std::abs, std::sqrt;
+      const T a0 = T(law_.initial_half_width());
+      const T eps = std::numeric_limits<T>::epsilon();
+      T x = T(double_root(static_cast<double>(zeta)));
+      if (!(x > a0)) return x;
+      for (int it = 0; it < 12; ++it) {
+        const T fx = approach_at_half_width(x) - zeta;
+        const T slope = law_.template stiffness<T>(x) * flat_compliance(x);
+        if (fx == 0 || !(slope > 0)) break;
+        T next = x - fx / slope;
+        if (!(next > a0)) next = (x + a0) / 2;
+        const T step = abs(next - x);
+        x = next;
+        // quadratic convergence: after a step below √ε·a the next one is below ε·a
+        if (step <= sqrt(eps) * x) break;
+      }
+      return x;
+    }
   }
+  /// F(ζ) = P(a(ζ)). In double, a and P are evaluated in long double: a(ζ) − a₀ can be
+  /// small against a₀ (P ∝ (a − a₀)^{3/2} near a flat part), and a rounded to double would
+  /// cost ~ulp(a₀)/(a − a₀) of P's relative accuracy.
   template <class T>
   [[nodiscard]] T force(T zeta) const noexcept {
     if (!(zeta > 0)) return T(0);
-    return law_.template force<T>(contact_radius(zeta));
+    if constexpr (std::is_same_v<T, double>) {
+      return static_cast<double>(force<long double>(zeta));
+    } else {
+      return law_.template force<T>(contact_radius(zeta));
+    }
   }
   /// dF/dζ = 1/δ₁(a) = π/[2 asinh(d/a)/E* − (1/E* + χ) d/√(a² + d²)].
   template <class T>
   [[nodiscard]] T stiffness(T zeta) const noexcept {
     if (!(zeta > 0)) return T(0);
-    return T(1) / flat_compliance(contact_radius(zeta));
+    if constexpr (std::is_same_v<T, double>) {
+      return static_cast<double>(stiffness<long double>(zeta));
+    } else {
+      return T(1) / flat_compliance(contact_radius(zeta));
+    }
+  }
+  /// ∫_0^ζ F dz = ∫_{a₀}^{a(ζ)} P(a) dζ/da da = ∫ P P' δ₁ da (z = ζ(a)): one root, no nested solves.
+  [[nodiscard]] double force_integral(double zeta) const noexcept {
+    using ld = long double;
+    if (!(zeta > 0)) return 0.0;
+    const ld a = contact_radius<ld>(zeta);
+    if (!(a > ld(law_.initial_half_width()))) return 0.0;
+    return static_cast<double>(weighted_approach_integral(a, [&](ld t) { return law_.template force<ld>(t); }));
   }
   [[nodiscard]] double pressure(double x, double zeta) const noexcept {
     return zeta > 0 ? law_.pressure(x, contact_radius(zeta)) : 0.0;
@@ -134,13 +160,65 @@ class with_reference_depth {
   /// ∫_left^right P'(t) δ₁(t) dt with t = left + w²: geometric pieces towards w = 0 when
   /// left = 0 (where δ₁ ~ ln t), else equal pieces no longer than half the distance (in w)
   /// to the nearest singularity of the integrand; 10-point Gauss–Legendre on each.
-  template <class T>
-  T piece(T left, T right, double gap) const noexcept {
+  /// a(ζ) in double: safeguarded Newton (bisection whenever a step leaves the bracket) with
+  /// dζ/da = P'(a)δ₁(a), in u = (a − a₀)^{3/2} when a₀ > 0 (ζ ∝ u near the first contact, so
+  /// Newton does not crawl along the (a − a₀)^{3/2} start), else in a.
+  double double_root(double zeta) const noexcept {
+    const double a0 = law_.initial_half_width();
+    const bool flat = a0 > 0;
+    auto to_a = [&](double u) { return flat ? a0 + std::cbrt(u * u) : u; };
+    auto f = [&](double u) { return approach_at_half_width(to_a(u)) - zeta; };
+    double a_hi = flat ? 2 * a0 : d_;
+    double hi = flat ? std::pow(a_hi - a0, 1.5) : a_hi;
+    double f_hi = f(hi);
+    while (f_hi < 0 && a_hi < 1e300) {
+      a_hi *= 2;
+      hi = flat ? std::pow(a_hi - a0, 1.5) : a_hi;
+      f_hi = f(hi);
+    }
+    const double eps = std::numeric_limits<double>::epsilon();
+    double lo = 0, u = hi, fu = f_hi;
+    for (int it = 0; it < 200; ++it) {
+      const double a = to_a(u);
+      if (fu == 0) return a;
+      if (fu < 0) lo = u; else hi = u;
+      const double da_du = flat ? (2.0 / 3.0) / std::cbrt(u) : 1.0;
+      const double slope = law_.template stiffness<double>(a) * flat_compliance(a) * da_du;
+      double next = slope > 0 ? u - fu / slope : (lo + hi) / 2;
+      if (!(next > lo && next < hi)) next = (lo + hi) / 2;
+      const double a_next = to_a(next);
+      if (std::abs(a_next - a) <= 2 * eps * a) return a_next;  // converged
+      u = next;
+      fu = f(u);
+      if (to_a(hi) - to_a(lo) <= 2 * eps * a) break;
+    }
+    return to_a(u);
+  }
+  /// ∫_{a₀}^{a} P'(t) δ₁(t) g(t) dt over the pieces between the profile's breakpoints.
+  template <class T, class G>
+  T weighted_approach_integral(T a, G g) const noexcept {
+    const T a0 = T(law_.initial_half_width());
+    std::vector<double> nodes{static_cast<double>(a0)};
+    if constexpr (requires { law_.profile().breakpoints(); })
+      for (double x : law_.profile().breakpoints())
+        if (x > nodes.front() && T(x) < a) nodes.push_back(x);
+    std::sort(nodes.begin(), nodes.end());
+    T sum = T(0);
+    for (std::size_t k = 0; k < nodes.size(); ++k) {
+      const T left = T(nodes[k]);
+      const T right = k + 1 < nodes.size() ? T(nodes[k + 1]) : a;
+      const double gap = k > 0 ? nodes[k] - nodes[k - 1] : nodes[k];  // to the previous singularity
+      sum += piece(left, right, gap, g);
+    }
+    return sum;
+  }
+  template <class T, class G>
+  T piece(T left, T right, double gap, G g) const noexcept {
     using std::sqrt;
     const T w_max = sqrt(right - left);
     auto f = [&](T w) {
       const T t = left + w * w;
-      return T(2) * w * law_.template stiffness<T>(t) * flat_compliance(t);
+      return T(2) * w * law_.template stiffness<T>(t) * flat_compliance(t) * g(t);
     };
     using rule = boost::math::quadrature::gauss<T, 10>;
     T sum = T(0);
