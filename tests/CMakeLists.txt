@@ -85,8 +85,11 @@ if(TARGET elfric_cli)
                    $<TARGET_FILE:elfric_cli> ${CMAKE_CURRENT_SOURCE_DIR}/tables/failing_published)
 endif()
 
-# The hot path does not allocate (counting operator new; its own executable).
-add_executable(elfric_alloc_tests test_history_alloc.cpp)
-target_link_libraries(elfric_alloc_tests PRIVATE elfric::elfric Catch2::Catch2WithMain)
-target_compile_options(elfric_alloc_tests PRIVATE ${ELFRIC_WARNINGS})
-catch_discover_tests(elfric_alloc_tests)
+# The hot path does not allocate (counting operator new; its own executable). Not in the
+# sanitizer build: AddressSanitizer supplies its own operator new, which a replacement clashes with.
+if(NOT ELFRIC_SANITIZE)
+  add_executable(elfric_alloc_tests test_history_alloc.cpp)
+  target_link_libraries(elfric_alloc_tests PRIVATE elfric::elfric Catch2::Catch2WithMain)
+  target_compile_options(elfric_alloc_tests PRIVATE ${ELFRIC_WARNINGS})
+  catch_discover_tests(elfric_alloc_tests)
+endif()

@@ -39,7 +39,7 @@ double bed_error(int paths, std::size_t springs, std::uint64_t seed) {
 }
 }  // namespace
 
-TEST_CASE("Exact engine against the spring bed on 1000 random paths; the gap shrinks with N", "[history][springbed]") {
+TEST_CASE("Exact engine against the spring bed on 1000 random paths, the gap shrinking with N", "[history][springbed]") {
   const double coarse = bed_error(1000, 250, 7), fine = bed_error(1000, 1000, 7);
   INFO("max |Fx - Fx_bed|/(f Fz(1)): N = 250: " << coarse << ", N = 1000: " << fine);
   // Measured 1.05e-4 and 1.3e-5: the midpoint bed converges like N^-1.5 here.
@@ -152,7 +152,7 @@ TEST_CASE("Proportional loading: no slip below f, the paper's eqs. (12)-(13)", "
   }
 }
 
-TEST_CASE("A Masing cycle returns exactly to its state; normal cycles at xi = 0 dissipate nothing", "[history][cycle]") {
+TEST_CASE("A Masing cycle returns exactly to its state, and normal cycles at xi = 0 dissipate nothing", "[history][cycle]") {
   const tangential_law engine(law, f, kappa);
   dynamic_state st;
   engine.step_normal(st, 0.8);

@@ -136,7 +136,7 @@ TEST_CASE("normal table: nodes exact, recorded errors bound random points", "[ta
   CHECK(t.force[10] == hertz.force(0.002));
 }
 
-TEST_CASE("formats: CSV values round-trip bit for bit; header and JSON carry the error", "[tables]") {
+TEST_CASE("formats: CSV values round-trip bit for bit, header and JSON carry the error", "[tables]") {
   const tangential_law engine(hertz, f, kappa);
   const auto t = tabulate_loading(engine, uniform_axis("zeta", 0, 0.002, 4), uniform_axis("xi", -0.0008, 0.0008, 5));
   const std::string csv = to_csv(t, {"R=5", "E=210000,nu=0.3", ""});

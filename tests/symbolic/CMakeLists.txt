@@ -8,7 +8,8 @@ if(GINAC_FOUND)
   # Two TUs only: GiNaC headers compile slowly.
   add_executable(elfric_symbolic_tests
     test_symbolic_laws.cpp
-    test_symbolic_superposition.cpp)
+    test_symbolic_superposition.cpp
+    lsan_suppressions.cpp)
   target_link_libraries(elfric_symbolic_tests PRIVATE elfric::elfric PkgConfig::GINAC Catch2::Catch2WithMain)
   target_compile_options(elfric_symbolic_tests PRIVATE ${ELFRIC_WARNINGS})
   catch_discover_tests(elfric_symbolic_tests)

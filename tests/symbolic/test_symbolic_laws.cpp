@@ -371,7 +371,7 @@ TEST_CASE("symbolic: cylinder (2D Hertz, lambda = a): dp/da >= 0 and the integra
                Catch::Matchers::WithinRel(to_double(p, {{E, 2.0e5}, {R, 0.05}, {a, aa}, {r, rho * aa}}), 1e-13));
 }
 
-TEST_CASE("symbolic: Winkler and brush (local laws): dp/dzeta = k_z for any profile; forces for the paraboloid",
+TEST_CASE("symbolic: Winkler and brush (local laws): dp/dzeta = k_z for any profile, and the forces for the paraboloid",
           "[symbolic][monotone][force][winkler][brush]") {
   const possymbol kz("k_z");
   // p = k_z(ζ − g(r)) inside the contact, for an arbitrary profile g: ∂p/∂ζ = k_z > 0.
