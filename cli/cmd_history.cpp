@@ -14,11 +14,7 @@
 namespace elfric::cli {
 
 namespace {
-struct history_options_cli {
-  law_options law;
-  double friction = -1;
-  std::optional<double> kappa;
-  std::string path, control = "displacement", plot;
+struct history_options_cli : path_options {
   double merge_tolerance = 0;
   int capacity = 0;
 };
@@ -76,11 +72,7 @@ path_output run_with_capacity(const tangential_law<Law>& engine, const load_path
 }
 
 std::string run_history(const history_options_cli& o) {
-  const auto pair = make_pair(o.law.bodies);
-  const any_law law = make_law(o.law, pair);
-  check_friction(o.friction);
-  check_kappa(o.kappa);
-  const path_control control = parse_control(o.control);
+  const auto [pair, law, control] = validate(o);
   return std::visit(
       [&](const auto& l) {
         using L = std::decay_t<decltype(l)>;
@@ -107,16 +99,9 @@ void add_history_command(CLI::App& root, command& selected) {
                   "stick = c/a (1 fully stuck, 0 gross slip), dissipation cumulative, bands = memory depth,\n"
                   "error_bound = bound on |Fx - exact| from merging (0 in the exact mode).\n") +
           units_note);
-  add_law_options(*sub, opts->law);
-  sub->add_option("--friction", opts->friction, "Coulomb coefficient f >= 0")->required();
-  sub->add_option("--kappa", opts->kappa, "compliance ratio kappa (default: E*/(4G*) of the bodies)");
-  sub->add_option("--path", opts->path,
-                  "CSV with a header: columns zeta,xi (displacement) or Fz,Fx (force); '#' comments; '-' = stdin")
-      ->required();
-  sub->add_option("--control", opts->control, "displacement (default) or force");
+  add_path_options(*sub, *opts, "also render the hysteresis loop Fx(xi) to FILE.svg or FILE.png (gnuplot)");
   sub->add_option("--merge-tolerance", opts->merge_tolerance, "merge bands whose weights differ by <= delta*f");
   sub->add_option("--capacity", opts->capacity, "fixed memory of 4, 8, 16, 32 or 64 bands (default 0: exact)");
-  sub->add_option("--plot", opts->plot, "also render the hysteresis loop Fx(xi) to FILE.svg or FILE.png (gnuplot)");
   sub->footer(law_list_help());
   sub->callback([opts, &selected] { selected = [opts] { return run_guarded([&] { return run_history(*opts); }); }; });
 }

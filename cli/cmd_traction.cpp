@@ -15,11 +15,7 @@
 namespace elfric::cli {
 
 namespace {
-struct traction_options {
-  law_options law;
-  double friction = -1;
-  std::optional<double> kappa;
-  std::string path, control = "displacement", plot;
+struct traction_options : path_options {
   int step = 0, points = 101;
 };
 
@@ -70,12 +66,8 @@ void plot_profile(const std::string& file, const traction_profile& t, int step) 
 }
 
 std::string run_traction(const traction_options& o) {
-  const auto pair = make_pair(o.law.bodies);
-  const any_law law = make_law(o.law, pair);
-  check_friction(o.friction);
-  check_kappa(o.kappa);
+  const auto [pair, law, control] = validate(o);
   if (o.points < 2) throw input_error(fmt::format("--points = {} must be >= 2", o.points));
-  const path_control control = parse_control(o.control);
   return std::visit(
       [&](const auto& l) {
         using L = std::decay_t<decltype(l)>;
@@ -102,14 +94,9 @@ void add_traction_command(CLI::App& root, command& selected) {
       "traction", std::string("Pressure p, traction q and the Coulomb bound f*p across the contact after step K of a\n"
                               "load path: CSV x,p,q,fp,state (state = stick, slip or free), N points over [-1.1a, 1.1a].\n") +
                       units_note);
-  add_law_options(*sub, o->law);
-  sub->add_option("--friction", o->friction, "Coulomb coefficient f >= 0")->required();
-  sub->add_option("--kappa", o->kappa, "compliance ratio kappa (default: E*/(4G*) of the bodies)");
-  sub->add_option("--path", o->path, "path file (CSV zeta,xi or Fz,Fx; '-' = stdin)")->required();
-  sub->add_option("--control", o->control, "displacement (zeta,xi) or force (Fz,Fx)")->capture_default_str();
+  add_path_options(*sub, *o, "also render q(x) beside p(x) and f p(x) to FILE.svg or FILE.png (gnuplot)");
   sub->add_option("--step", o->step, "the state after vertex K (1-based)")->required();
   sub->add_option("--points", o->points, "number of points N")->capture_default_str();
-  sub->add_option("--plot", o->plot, "also render q(x) beside p(x) and f p(x) to FILE.svg or FILE.png (gnuplot)");
   sub->footer(law_list_help());
   sub->callback([o, &selected] { selected = [o] { return run_guarded([&] { return run_traction(*o); }); }; });
 }

@@ -11,6 +11,8 @@
 #include <elfric/models/parse.hpp>
 #include <elfric/models/path_file.hpp>
 
+#include "common.hpp"
+
 namespace elfric::cli {
 
 inline void check_friction(double f) {
@@ -26,6 +28,40 @@ inline path_control parse_control(const std::string& control) {
   if (control != "displacement" && control != "force")
     throw input_error(fmt::format("--control = '{}' must be displacement or force", control));
   return control == "force" ? path_control::force : path_control::displacement;
+}
+
+/// What every path-driven subcommand reads: the law, f, κ, the path file and its control mode, --plot.
+struct path_options {
+  law_options law;
+  double friction = -1;
+  std::optional<double> kappa;
+  std::string path, control = "displacement", plot;
+};
+
+/// Registers path_options on `sub`; --plot's text says what the subcommand draws.
+inline void add_path_options(CLI::App& sub, path_options& o, const std::string& plot_help) {
+  add_law_options(sub, o.law);
+  sub.add_option("--friction", o.friction, "Coulomb coefficient f >= 0")->required();
+  sub.add_option("--kappa", o.kappa, "compliance ratio kappa (default: E*/(4G*) of the bodies)");
+  sub.add_option("--path", o.path,
+                 "CSV with a header: columns zeta,xi (displacement) or Fz,Fx (force); '#' comments; '-' = stdin")
+      ->required();
+  sub.add_option("--control", o.control, "displacement (zeta,xi) or force (Fz,Fx)")->capture_default_str();
+  sub.add_option("--plot", o.plot, plot_help);
+}
+
+/// The law, its bodies and the control mode, validated before any file is read.
+struct path_setup {
+  std::optional<contact_pair> pair;
+  any_law law;
+  path_control control;
+};
+inline path_setup validate(const path_options& o) {
+  auto pair = make_pair(o.law.bodies);
+  any_law law = make_law(o.law, pair);
+  check_friction(o.friction);
+  check_kappa(o.kappa);
+  return {std::move(pair), std::move(law), parse_control(o.control)};
 }
 
 /// κ: the option, else the law's own (local laws: k_z/k_x), else the bodies' E*/(4G*).

@@ -130,17 +130,9 @@ class with_reference_depth {
   [[nodiscard]] double pressure_difference(double x, double z1, double z2) const noexcept {
     return elfric::pressure_difference(law_, x, contact_radius(z1), contact_radius(z2));
   }
-  /// ∫_{ζ₂}^{ζ₁} dF/dζ by graded Gauss pieces (positive terms), or the plain difference when
-  /// F(ζ₂) <= F(ζ₁)/16.
+  /// ∫_{ζ₂}^{ζ₁} dF/dζ (1/δ₁) without cancellation: detail::force_difference_by_stiffness.
   [[nodiscard]] double force_difference(double z1, double z2) const noexcept {
-    if (!(z2 > 0)) return force(z1);
-    if (!(z1 > 0)) return -force(z2);
-    if (z1 == z2) return 0.0;
-    const double sign = z1 > z2 ? 1.0 : -1.0;
-    const double hi = std::max(z1, z2), lo = std::min(z1, z2);
-    const double f_hi = force(hi), f_lo = force(lo);
-    if (f_lo <= f_hi / 16) return sign * (f_hi - f_lo);
-    return sign * detail::graded_gauss([&](double s) { return stiffness(s); }, lo, hi);
+    return detail::force_difference_by_stiffness(*this, z1, z2);
   }
   [[nodiscard]] double approach(double force) const noexcept {
     if (!(force > 0)) return std::isnan(force) ? force : 0.0;

@@ -87,17 +87,9 @@ class rounded_punch_law {
     };
     return modulus_ / std::numbers::pi * detail::graded_gauss(f, z2, z1, approach_at_radius(r));
   }
-  /// ∫_{ζ₂}^{ζ₁} 2E*a(s) ds by graded Gauss pieces (a positive sum), or the plain
-  /// difference when F(ζ₂) <= F(ζ₁)/16 (at most 1/15 of a digit lost).
+  /// ∫_{ζ₂}^{ζ₁} dF/dζ (2E*a) without cancellation: detail::force_difference_by_stiffness.
   [[nodiscard]] double force_difference(double z1, double z2) const noexcept {
-    if (!(z2 > 0)) return force(z1);
-    if (!(z1 > 0)) return -force(z2);
-    if (z1 == z2) return 0.0;
-    const double sign = z1 > z2 ? 1.0 : -1.0;
-    const double hi = std::max(z1, z2), lo = std::min(z1, z2);
-    const double f_hi = force(hi), f_lo = force(lo);
-    if (f_lo <= f_hi / 16) return sign * (f_hi - f_lo);
-    return sign * detail::graded_gauss([&](double s) { return stiffness(s); }, lo, hi);
+    return detail::force_difference_by_stiffness(*this, z1, z2);
   }
   /// ∫_0^ζ F ds = ∫_b^a F(x) ζ'(x) dx with ζ'(x) = G(x)/R (the MDR slope g₁'), in
   /// x = b + w²: F ~ w³ and G ~ w there and the integrand is analytic in w (no root solve

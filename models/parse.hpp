@@ -14,6 +14,11 @@ class input_error : public std::invalid_argument {
   using std::invalid_argument::invalid_argument;
 };
 
+/// s without leading and trailing blanks (space, tab, CR).
+std::string_view trim(std::string_view s);
+/// s cut at every `sep`; empty fields are kept, nothing is trimmed.
+std::vector<std::string_view> split(std::string_view s, char sep);
+
 /// A finite double, the whole text; `what` names it in the error ("--param R").
 double parse_number(std::string_view text, std::string_view what);
 /// "1,2,3" → {1, 2, 3}.

@@ -9,19 +9,10 @@
 namespace elfric {
 
 namespace {
-std::string_view trim(std::string_view s) {
-  while (!s.empty() && (s.front() == ' ' || s.front() == '\t' || s.front() == '\r')) s.remove_prefix(1);
-  while (!s.empty() && (s.back() == ' ' || s.back() == '\t' || s.back() == '\r')) s.remove_suffix(1);
-  return s;
-}
 std::vector<std::string_view> fields(std::string_view line) {
-  std::vector<std::string_view> out;
-  for (std::size_t start = 0;;) {
-    const auto pos = line.find(',', start);
-    out.push_back(trim(line.substr(start, pos == std::string_view::npos ? std::string_view::npos : pos - start)));
-    if (pos == std::string_view::npos) return out;
-    start = pos + 1;
-  }
+  std::vector<std::string_view> out = split(line, ',');
+  for (auto& field : out) field = trim(field);
+  return out;
 }
 }  // namespace
 

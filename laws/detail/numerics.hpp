@@ -75,6 +75,21 @@ double graded_gauss(F f, double lo, double hi, double origin = 0.0) noexcept {
   return sum;
 }
 
+/// F(z₁) − F(z₂) for a law with F = 0 at z <= 0: the plain difference when F(z₂) <= F(z₁)/16
+/// (at most 1/15 of a digit lost), else ∫ dF/dz by graded Gauss pieces (a sum of positive
+/// terms with exact limits, so no cancellation).
+template <class Law>
+double force_difference_by_stiffness(const Law& law, double z1, double z2) noexcept {
+  if (!(z2 > 0)) return law.force(z1);
+  if (!(z1 > 0)) return -law.force(z2);
+  if (z1 == z2) return 0.0;
+  const double sign = z1 > z2 ? 1.0 : -1.0;
+  const double hi = z1 > z2 ? z1 : z2, lo = z1 > z2 ? z2 : z1;
+  const double f_hi = law.force(hi), f_lo = law.force(lo);
+  if (f_lo <= f_hi / 16) return sign * (f_hi - f_lo);
+  return sign * graded_gauss([&](double s) { return law.stiffness(s); }, lo, hi);
+}
+
 /// A root of f on [lo, hi] (f(lo) <= 0 <= f(hi)) by TOMS 748 to the full precision of T.
 template <class T, class F>
 T bracketed_root(F f, T lo, T hi) noexcept {

@@ -5,10 +5,11 @@ if(PkgConfig_FOUND)
   pkg_check_modules(GINAC IMPORTED_TARGET ginac)
 endif()
 if(GINAC_FOUND)
-  # Two TUs only: GiNaC headers compile slowly.
+  # Few TUs: GiNaC headers compile slowly.
   add_executable(elfric_symbolic_tests
     test_symbolic_laws.cpp
     test_symbolic_superposition.cpp
+    test_symbolic_plane_laws.cpp
     lsan_suppressions.cpp)
   target_link_libraries(elfric_symbolic_tests PRIVATE elfric::elfric PkgConfig::GINAC Catch2::Catch2WithMain)
   target_compile_options(elfric_symbolic_tests PRIVATE ${ELFRIC_WARNINGS})

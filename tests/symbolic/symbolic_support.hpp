@@ -3,6 +3,7 @@
 #pragma once
 #include <functional>
 #include <map>
+#include <stdexcept>
 #include <string>
 
 #include <ginac/ginac.h>
@@ -106,6 +107,24 @@ inline bool identical(const GiNaC::ex& a, const GiNaC::ex& b) {
     d = normal(combine_powers(expand(combine_powers(expand(d)))));
   return d.is_zero();
 }
+
+/// e with `values` substituted, as a double (throws if it does not evaluate to a number).
+inline double to_double(const GiNaC::ex& e, const GiNaC::exmap& values) {
+  const GiNaC::ex v = GiNaC::evalf(e.subs(values));
+  if (!GiNaC::is_a<GiNaC::numeric>(v)) throw std::runtime_error("to_double: not a number after substitution");
+  return GiNaC::ex_to<GiNaC::numeric>(v).to_double();
+}
+
+/// 30 significant digits for the numerical integrals (GiNaC numerics = CLN floats): 10 guard
+/// digits, results compared at 1e-28.
+struct thirty_digits {
+  long saved = GiNaC::Digits;
+  thirty_digits() { GiNaC::Digits = 40; }
+  ~thirty_digits() { GiNaC::Digits = saved; }
+  thirty_digits(const thirty_digits&) = delete;
+  thirty_digits& operator=(const thirty_digits&) = delete;
+};
+inline GiNaC::numeric num(const GiNaC::ex& e) { return GiNaC::ex_to<GiNaC::numeric>(GiNaC::evalf(e)); }
 
 /// ∫_lo^hi g by tanh-sinh at the current GiNaC Digits; node distances to both ends are
 /// formed as (hi − lo)/(1 + e^{±2u}), so integrable end singularities keep every digit.

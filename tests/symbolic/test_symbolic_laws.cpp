@@ -16,6 +16,9 @@
 using namespace GiNaC;
 using elfric::symbolic::certified_sign;
 using elfric::symbolic::identical;
+using elfric::symbolic::num;
+using elfric::symbolic::thirty_digits;
+using elfric::symbolic::to_double;
 
 namespace {
 
@@ -39,12 +42,6 @@ const possymbol s_root("s");
 bool identical_radical(const ex& lhs, const ex& rhs, const ex& radius, const ex& coordinate = r) {
   const ex back = sqrt(radius * radius - s_root * s_root);
   return identical(lhs.subs(coordinate == back), rhs.subs(coordinate == back));
-}
-
-double to_double(const ex& e, const exmap& values) {
-  const ex v = evalf(e.subs(values));
-  REQUIRE(is_a<numeric>(v));
-  return ex_to<numeric>(v).to_double();
 }
 
 // Central difference of the code's pressure in ζ: the tie between the symbols and the law.
@@ -253,6 +250,35 @@ TEST_CASE("symbolic: rounded punch dzeta/da = G(a)/R and dp/dzeta >= 0 (interval
   }
 }
 
+// ---- tabulated: the MDR form with a(ζ) = F'(ζ)/(2E*) from the interpolant -------------------
+
+#include <elfric/laws/tabulated.hpp>
+
+TEST_CASE("symbolic: tabulated law, dp/dzeta = E*/(pi sqrt(a^2 - r^2)) once a(zeta) does not decrease",
+          "[symbolic][monotone][tabulated]") {
+  // p(r;ζ) = (E*/π)∫_{ζ_r}^{ζ} ds/√(a(s)² − r²) with a(ζ_r) = r: the lower limit does not move with
+  // ζ, so ∂p/∂ζ is the integrand at s = ζ, the flat increment (certified positive above). It needs
+  // a(ζ) = F'(ζ)/(2E*) non-decreasing, i.e. F'' >= 0: F'' is linear on each cubic, and the
+  // constructor rejects a table unless F'' >= 0 at both ends of every cubic (test_laws_tabulated.cpp),
+  // within a relative 1e-12 of the segment's slope.
+  const double ev = 1.0e5, rv = 0.01;
+  const elfric::hertz_law hertz(ev, rv);
+  std::vector<double> zs, fs;
+  for (int i = 0; i < 200; ++i) {
+    zs.push_back(1e-3 * std::pow(1e-4, (199 - i) / 199.0));
+    fs.push_back(hertz.force(zs.back()));
+  }
+  const elfric::tabulated_law law(ev, zs, fs);
+  for (const double z : {2e-6, 3e-5, 5e-4}) {
+    const double aa = law.contact_radius(z);
+    for (const double rho : {0.0, 0.5, 0.9}) {
+      INFO("zeta = " << z << ", r/a = " << rho);
+      const double expect = to_double(flat_increment(a), {{E, ev}, {a, aa}, {r, rho * aa}});
+      CHECK_THAT(pressure_rate(law, rho * aa, z), Catch::Matchers::WithinRel(expect, 1e-6));
+    }
+  }
+}
+
 // ---- ∫ p dA = F_z ---------------------------------------------------------------------------
 
 TEST_CASE("symbolic: integral of p over the disc equals F_z (Hertz, flat punch, n = 4, general n)",
@@ -289,15 +315,6 @@ TEST_CASE("symbolic: integral of p over the disc equals F_z (Hertz, flat punch, 
   CHECK(identical(outer_prim.subs(x == a), force_law));
 }
 
-namespace {
-// 30 significant digits for the numerical integrals (GiNaC numerics = CLN floats).
-struct thirty_digits {
-  long saved = Digits;
-  thirty_digits() { Digits = 40; }  // 10 guard digits; results are compared at 1e-28
-  ~thirty_digits() { Digits = saved; }
-};
-numeric num(const ex& e) { return ex_to<numeric>(evalf(e)); }
-}  // namespace
 
 TEST_CASE("symbolic: integral of p equals F_z to 28 digits (cone, n = 1/2, rounded punch)",
           "[symbolic][force][digits]") {
