@@ -19,16 +19,6 @@ struct history_options_cli : path_options {
   int capacity = 0;
 };
 
-const char* regime_name(step_regime r) {
-  switch (r) {
-    case step_regime::stuck: return "stuck";
-    case step_regime::partial_slip: return "partial-slip";
-    case step_regime::gross_slip: return "gross-slip";
-    case step_regime::separated: return "separated";
-  }
-  return "";
-}
-
 /// The CSV and, for --plot, the loop F_x against ξ (or against F_z for laws without ξ).
 struct path_output {
   std::string csv;

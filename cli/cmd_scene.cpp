@@ -1,4 +1,4 @@
-// elfric scene (and elfric with no arguments): two equal steel spheres, normal law and Cattaneo–Mindlin loading.
+// elfric scene (and elfric with no arguments): two equal steel spheres: normal law, Cattaneo–Mindlin loading, fretting, oblique impacts.
 #include <cmath>
 #include <memory>
 
@@ -39,6 +39,15 @@ std::string run_scene(const sphere_scene& scene) {
     out += fmt::format("{:.6e},{:.6e},{:.6e}\n", row.xi, row.tangential_force, row.dissipation);
   out += fmt::format("# energy dissipated per cycle: {:.10e} J; Mindlin-Deresiewicz: {:.10e} J; relative difference {:.1e}\n",
                      r.cycle_energy, r.mindlin_energy, std::abs(r.cycle_energy / r.mindlin_energy - 1));
+  out += fmt::format(
+      "\n# oblique impact of the two spheres (solid, density {} kg/m^3, m = {:.6e} kg), v_n = {} m/s, contact {:.6e} s:\n"
+      "# psi = v_t/(f kappa v_n) of the contact point, chi = M_n/(2 kappa M_t) = {:.6f}; rigid Coulomb: psi_in - 4 chi or 0;\n"
+      "# sliding throughout for psi_in >= 4 chi - 1 = {:.6f}; dissipation and energy residual per tangential kinetic energy\n",
+      scene.density, r.impact_mass, r.impact_speed, r.impact_duration, r.chi, 4 * r.chi - 1);
+  out += "psi_in,psi_out,rigid Coulomb,dissipation,energy residual\n";
+  for (const auto& row : r.impacts)
+    out += fmt::format("{:.4f},{:.6f},{:.6f},{:.6f},{:.1e}\n", row.psi_in, row.psi_out, row.rigid_psi_out,
+                       row.dissipation_ratio, row.energy_residual_ratio);
   out += scene_plots_report(scene);  // last: the plots of what was printed above
   return out;
 }
@@ -58,6 +67,8 @@ void add_scene_command(CLI::App& root, command& selected) {
   sub->add_option("--poisson", scene->poisson_ratio, "nu")->capture_default_str();
   sub->add_option("--friction", scene->friction, "Coulomb coefficient f")->capture_default_str();
   sub->add_option("--zeta", scene->approach, "approach for the tangential loading")->capture_default_str();
+  sub->add_option("--density", scene->density, "density, for the impacts")->capture_default_str();
+  sub->add_option("--impact-speed", scene->impact_speed, "normal approach speed of the impacts")->capture_default_str();
   sub->callback([scene, &selected] {
     selected = [scene] { return run_guarded([&] { return run_scene(*scene); }); };
   });

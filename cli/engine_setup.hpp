@@ -30,6 +30,17 @@ inline path_control parse_control(const std::string& control) {
   return control == "force" ? path_control::force : path_control::displacement;
 }
 
+/// The regime's name in CSV output.
+inline const char* regime_name(step_regime r) {
+  switch (r) {
+    case step_regime::stuck: return "stuck";
+    case step_regime::partial_slip: return "partial-slip";
+    case step_regime::gross_slip: return "gross-slip";
+    case step_regime::separated: return "separated";
+  }
+  return "";
+}
+
 /// What every path-driven subcommand reads: the law, f, κ, the path file and its control mode, --plot.
 struct path_options {
   law_options law;

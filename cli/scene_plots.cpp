@@ -1,11 +1,14 @@
-// The default scene's plots: the hysteresis loop F_x(ξ), the tractions q(x) beside p(x) and f·p(x), and the stick/slip map.
+// The default scene's plots: the hysteresis loop F_x(ξ), the tractions q(x) beside p(x) and f·p(x), the stick/slip map and the oblique impacts.
+#include <cmath>
 #include <filesystem>
+#include <numbers>
 
 #include <fmt/format.h>
 
 #include <elfric/history/tangential_law.hpp>
 #include <elfric/laws/hertz.hpp>
 #include <elfric/models/material.hpp>
+#include <elfric/models/oblique_impact.hpp>
 #include <elfric/models/sphere_scene.hpp>
 #include <elfric/tables/loading_table.hpp>
 
@@ -13,7 +16,7 @@
 
 namespace elfric::cli {
 
-/// Writes the three plots into `dir` (created if needed) and returns the report lines.
+/// Writes the four plots into `dir` (created if needed) and returns the report lines.
 std::string write_scene_plots(const sphere_scene& scene, const std::string& dir) {
   const auto pair = contact_pair::equal(material(scene.youngs_modulus, scene.poisson_ratio));
   const tangential_law engine(hertz_law(pair.effective_modulus(), scene.radius / 2), scene.friction, pair.compliance_ratio());
@@ -62,7 +65,21 @@ std::string write_scene_plots(const sphere_scene& scene, const std::string& dir)
     for (std::size_t j = 0; j < t.xi.size(); ++j) ratio.push_back(t.node_stick(i, j) / engine.law().contact_radius(t.zeta[i]));
   render_map(file("stick_slip_map.svg"), "Stick/slip map: c/a for loading from the stuck state", "zeta [m]", "xi [m]",
              "c/a (1 stuck, 0 gross slip)", t.zeta.nodes(), t.xi.nodes(), ratio);
-  return fmt::format("\n# plots written to {}/: hysteresis.svg, traction.svg, stick_slip_map.svg\n", dir);
+
+  // Oblique impacts: ψ_out(ψ_in) over 0 … 8 against rigid Coulomb.
+  const double mass = scene.density * 4.0 / 3.0 * std::numbers::pi * std::pow(scene.radius, 3);
+  const auto masses = impact_masses::equal_bodies(mass, 0.4);
+  plot_series elastic{"elastic, history engine", {}, {}, "lines lw 2.5 lc rgb '#2166ac'"},
+      rigid{"rigid Coulomb", {}, {}, "lines lw 1.5 dt 2 lc rgb '#444444'"};
+  for (int i = 1; i <= 160; ++i) {
+    const double psi = 8.0 * i / 160, vt = psi * scene.friction * pair.compliance_ratio() * scene.impact_speed;
+    const oblique_impact_result o =
+        oblique_impact(engine.law(), scene.friction, pair.compliance_ratio(), masses, {scene.impact_speed, vt});
+    elastic.x.push_back(psi), elastic.y.push_back(o.psi_out);
+    rigid.x.push_back(psi), rigid.y.push_back(psi > 4 * o.chi ? psi - 4 * o.chi : 0.0);
+  }
+  render_plot(file("impact.svg"), {"Oblique impact of the two spheres", "psi_{in} = v_t/(f kappa v_n)", "psi_{out}", {elastic, rigid}, ""});
+  return fmt::format("\n# plots written to {}/: hysteresis.svg, traction.svg, stick_slip_map.svg, impact.svg\n", dir);
 }
 
 }  // namespace elfric::cli

@@ -1,14 +1,31 @@
 #include <elfric/models/sphere_scene.hpp>
 
 #include <cmath>
+#include <numbers>
 
 #include <elfric/history/tangential_law.hpp>
 #include <elfric/laws/errors.hpp>
 #include <elfric/laws/hertz.hpp>
 #include <elfric/laws/law_access.hpp>
 #include <elfric/models/material.hpp>
+#include <elfric/models/oblique_impact.hpp>
 
 namespace elfric {
+
+void sphere_scene::add_impacts(const hertz_law& law, double kappa, sphere_scene_report& r) const {
+  detail::require_positive("sphere scene", "density", density);
+  r.impact_speed = impact_speed;
+  r.impact_mass = density * 4.0 / 3.0 * std::numbers::pi * radius * radius * radius;
+  const auto masses = impact_masses::equal_bodies(r.impact_mass, 0.4);
+  for (double psi : impact_incidences) {
+    const double vt = psi * friction * kappa * impact_speed;
+    const oblique_impact_result o = oblique_impact(law, friction, kappa, masses, {impact_speed, vt});
+    const double kinetic_t = 0.5 * masses.tangential * vt * vt;
+    r.chi = o.chi, r.impact_duration = o.frictionless_duration;
+    r.impacts.push_back({psi, o.psi_out, psi > 4 * o.chi ? psi - 4 * o.chi : 0.0, o.dissipation / kinetic_t,
+                         o.energy_residual / kinetic_t});
+  }
+}
 
 sphere_scene_report sphere_scene::run() const {
   const auto pair = contact_pair::equal(material(youngs_modulus, poisson_ratio));
@@ -60,6 +77,7 @@ sphere_scene_report sphere_scene::run() const {
   const double q = fretting_ratio, a = law.contact_radius(approach);
   r.mindlin_energy = 9 * friction * friction * fz * fz / (10 * a * pair.effective_shear_modulus()) *
                      (1 - std::pow(1 - q, 5.0 / 3.0) - 5 * q / 6 * (1 + std::pow(1 - q, 2.0 / 3.0)));
+  add_impacts(law, kappa, r);
   return r;
 }
 

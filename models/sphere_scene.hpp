@@ -1,6 +1,8 @@
-// The default scene: two equal elastic spheres — their Hertz law and the Cattaneo–Mindlin loading curve.
+// The default scene: two equal elastic spheres — their Hertz law, the Cattaneo–Mindlin loading curve, a fretting cycle and oblique impacts.
 #pragma once
 #include <vector>
+
+#include <elfric/laws/hertz.hpp>
 
 namespace elfric {
 
@@ -23,6 +25,13 @@ struct sphere_scene_report {
   };
   std::vector<fretting_row> fretting;
   double cycle_energy, mindlin_energy;
+  /// Oblique impact of the two spheres (solid, I = 0.4 m R²) at normal speed v_n, over a range
+  /// of incidences ψ_in = v_t/(fκv_n): the history engine against rigid Coulomb.
+  double impact_speed, impact_mass, chi, impact_duration;
+  struct impact_row {
+    double psi_in, psi_out, rigid_psi_out, dissipation_ratio, energy_residual_ratio;  ///< ratios to ½M_t v_t²
+  };
+  std::vector<impact_row> impacts;
 };
 
 /// Two equal spheres of radius R each (relative radius R/2), E, ν, friction f; the
@@ -37,8 +46,14 @@ struct sphere_scene {
   int loading_rows = 11;
   double fretting_ratio = 0.6;      // Q*/(f F_z)
   int fretting_rows = 8;            // per branch
+  double density = 7850;            // kg/m³ (steel), for the impact
+  double impact_speed = 0.1;        // m/s, normal approach speed
+  std::vector<double> impact_incidences{0.25, 0.5, 1, 1.5, 2, 2.5, 3, 3.5, 4, 4.5, 5, 6, 8};
 
   [[nodiscard]] sphere_scene_report run() const;
+
+ private:
+  void add_impacts(const hertz_law& law, double kappa, sphere_scene_report& r) const;
 };
 
 }  // namespace elfric

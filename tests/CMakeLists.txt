@@ -24,7 +24,8 @@ add_executable(elfric_history_tests
   test_history_paths.cpp
   test_history_extremes.cpp
   test_history_laws.cpp
-  test_history_all_laws.cpp)
+  test_history_all_laws.cpp
+  test_oblique_impact.cpp)
 target_link_libraries(elfric_history_tests PRIVATE elfric::elfric Catch2::Catch2WithMain)
 target_compile_options(elfric_history_tests PRIVATE ${ELFRIC_WARNINGS})
 catch_discover_tests(elfric_history_tests)
@@ -38,6 +39,7 @@ if(TARGET elfric_cli)
   add_test(NAME cli.help COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/help.sh
            $<TARGET_FILE:elfric_cli> $<TARGET_FILE:elfric_list_laws>)
   add_test(NAME cli.bad_input COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad_input.sh $<TARGET_FILE:elfric_cli>)
+  add_test(NAME cli.impact COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/impact.sh $<TARGET_FILE:elfric_cli>)
 endif()
 
 # examples/consumer built against an install of this build tree (find_package(elfric)).

@@ -35,4 +35,13 @@ expect "--force" "-5" -- normal --law hertz --param R=0.01 --body $body --force 
 expect "theta" "2" -- normal --law cone --param theta=2 --body $body --zeta 1e-6
 expect "exponent n" "-2" -- normal --law power --param c=1,n=-2 --body $body --zeta 1e-6
 expect "radius" "-1" -- scene --radius -1
+expect "mass" "= -1" -- impact --law hertz --param R=0.01 --body $body --friction 0.3 --mass -1 --vn 0.1 --psi 1
+expect "friction f" "= 0" -- impact --law hertz --param R=0.01 --body $body --friction 0 --mass 0.03 --vn 0.1 --psi 1
+expect "normal velocity" "= -0.1" -- impact --law hertz --param R=0.01 --body $body --friction 0.3 --mass 0.03 --vn -0.1 --psi 1
+expect "--psi" "'x'" -- impact --law hertz --param R=0.01 --body $body --friction 0.3 --mass 0.03 --vn 0.1 --psi x
+expect "--bodies" "'three'" -- impact --law hertz --param R=0.01 --body $body --friction 0.3 --mass 0.03 --vn 0.1 --psi 1 --bodies three
+expect "exactly one of --psi and --vt" "--vt" -- impact --law hertz --param R=0.01 --body $body --friction 0.3 --mass 0.03 --vn 0.1 --psi 1 --vt 0.01
+expect "--trace" "single" -- impact --law hertz --param R=0.01 --body $body --friction 0.3 --mass 0.03 --vn 0.1 --psi 1,2 --trace
+expect "cylinder" "no finite approach" -- impact --law cylinder --param R=0.01 --body $body --friction 0.3 --mass 0.03 --vn 0.1 --psi 1
+expect "steps" "= 3" -- impact --law hertz --param R=0.01 --body $body --friction 0.3 --mass 0.03 --vn 0.1 --psi 1 --steps 3
 exit $fail

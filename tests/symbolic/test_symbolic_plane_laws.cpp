@@ -111,9 +111,14 @@ TEST_CASE("symbolic: rounded punch 2D, the integral of p is P(a)", "[symbolic][f
   // With the identity, p(x;a) = (1/π)∫_{max(|x|,b)}^{a} P'(u)/√(u² − x²) du, and by Tonelli
   // ∫_{−a}^{a} p dx = ∫_b^a P'(u) [(1/π)∫_{−u}^{u} dx/√(u² − x²)] du: the bracket is 1 (primitive
   // asin(x/u), verified), so ∫p dx = P(a) − P(b) = P(a).
+  // d/dx asin(x/u)/π = 1/(π√(u² − x²)): both sides are positive on the area (certified with
+  // x = u t/(1 + t)) and their squares agree as rational functions (robust where GiNaC may or
+  // may not pull u² out of √(1 − x²/u²)).
   const possymbol u("u");
-  const ex primitive = asin(x / u) / Pi;
-  CHECK(identical(primitive.diff(x) - 1 / (Pi * sqrt(u * u - x * x)), 0));
+  const ex primitive = asin(x / u) / Pi, density = 1 / (Pi * sqrt(u * u - x * x));
+  CHECK(normal(pow(primitive.diff(x), 2) - pow(density, 2)).is_zero());
+  CHECK(certified_sign(normal(primitive.diff(x).subs(x == u * t / (1 + t)))) == 1);
+  CHECK(certified_sign(normal(density.subs(x == u * t / (1 + t)))) == 1);
   CHECK(identical(primitive.subs(x == u) - primitive.subs(x == -u), 1));
 
   // Independently, the closed form integrated at 40 digits (b/a = 1/2, E* = 1, R = 3), with

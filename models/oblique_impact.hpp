@@ -1,0 +1,141 @@
+// The oblique impact of elastic bodies with friction: normal law + the history engine, integrated in time (Maw, Barber & Fawcett 1976, Wear 38:101; 1981, J. Lubr. Technol. 103:74).
+#pragma once
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include <elfric/history/tangential_law.hpp>
+#include <elfric/laws/errors.hpp>
+#include <elfric/laws/normal_law.hpp>
+#include <elfric/models/normal_impact.hpp>
+
+namespace elfric {
+
+/// The masses the contact sees. Normal: M_n (the body's mass on a fixed base, m/2 for two
+/// equal bodies). Tangential, at the contact point: 1/M_t = Σ(1/mᵢ + ρᵢ²/Iᵢ), ρ the lever arm
+/// from the centre to the contact point and I = g m ρ² (g = 2/5 for a solid sphere).
+struct impact_masses {
+  double normal, tangential;
+  /// One body (mass m, gyration ratio g = I/(mρ²)) on a fixed, equally elastic half-space.
+  static impact_masses body_on_base(double mass, double gyration) {
+    check(mass, gyration);
+    return {mass, mass * gyration / (1 + gyration)};
+  }
+  /// Two equal bodies, each of mass m and gyration ratio g, meeting head on.
+  static impact_masses equal_bodies(double mass, double gyration) {
+    check(mass, gyration);
+    return {mass / 2, mass * gyration / (2 * (1 + gyration))};
+  }
+
+ private:
+  static void check(double mass, double gyration) {
+    detail::require_positive("oblique impact", "mass", mass);
+    detail::require_positive("oblique impact", "gyration ratio I/(m rho^2)", gyration);
+  }
+};
+
+/// Approach speed v_n > 0 and tangential speed v_t of the contact point (sliding + spin) at first touch.
+struct impact_velocities {
+  double normal, tangential;
+};
+
+struct impact_options {
+  int steps = 2000;    ///< time steps over the frictionless contact duration
+  bool trace = false;  ///< keep every step (t, ζ, ξ, F_z, F_x, regime)
+};
+
+struct impact_trace_row {
+  double time, zeta, xi, normal_force, tangential_force;
+  step_regime regime;
+};
+
+/// Outcome of one impact. Dimensionless as in Maw, Barber & Fawcett: χ = M_n/(2κM_t),
+/// ψ = v_t/(fκ v_n,in) before (psi_in) and after (psi_out). A rigid Coulomb model gives
+/// ψ_out = ψ_in − 4χ (sliding throughout, ψ_in >= 4χ) or 0 (rolling off); elastic
+/// compliance makes ψ_out negative for small ψ_in.
+struct oblique_impact_result {
+  double chi, psi_in, psi_out;
+  double normal_velocity_out, tangential_velocity_out;  ///< v_n,out < 0: rebound
+  double duration;                                      ///< time in contact
+  double frictionless_duration, max_approach, max_normal_force;
+  double dissipation;      ///< friction work (the engine's exact per-step dissipation)
+  double energy_residual;  ///< kinetic energy in − out − dissipation (the integrator's error)
+  int steps;
+  std::vector<impact_trace_row> trace;
+};
+
+/// Velocity Verlet over straight (ζ, ξ) segments, M_n ζ'' = −F_z, M_t ξ'' = −F_x, from first
+/// touch to separation. `contact(ζ, ξ)` moves the contact along the segment to (ζ, ξ) and
+/// returns {F_z, F_x, regime}; the history is exact along each segment, so the only
+/// discretisation is the integrator's (second order in dt). Returns the step count.
+template <class Contact, class Record>
+int integrate_impact(const impact_masses& m, const impact_velocities& v0, double dt, int max_steps,
+                     Contact&& contact, Record&& record, impact_velocities& v_out) {
+  double zeta = 0, xi = 0, vz = v0.normal, vx = v0.tangential, az = 0, ax = 0;
+  for (int n = 1; n <= max_steps; ++n) {
+    zeta += dt * (vz + 0.5 * dt * az);
+    xi += dt * (vx + 0.5 * dt * ax);
+    const auto [fz, fx, regime] = contact(zeta, xi);
+    const double az1 = -fz / m.normal, ax1 = -fx / m.tangential;
+    vz += 0.5 * dt * (az + az1);
+    vx += 0.5 * dt * (ax + ax1);
+    az = az1, ax = ax1;
+    record(impact_trace_row{n * dt, zeta, xi, fz, fx, regime});
+    if (!(zeta > 0)) {
+      v_out = {vz, vx};
+      return n;
+    }
+  }
+  throw model_error(fmt::format("oblique impact: no separation within {} steps", max_steps));
+}
+
+struct impact_contact_force {
+  double normal, tangential;
+  step_regime regime;
+};
+
+template <NormalLaw Law>
+  requires Law::has_finite_approach
+oblique_impact_result oblique_impact(const Law& law, double friction, double kappa, const impact_masses& masses,
+                                     const impact_velocities& v0, const impact_options& options = {}) {
+  detail::require_positive("oblique impact", "friction f (psi = v_t/(f kappa v_n))", friction);
+  detail::require_positive("oblique impact", "normal velocity", v0.normal);
+  if (!std::isfinite(v0.tangential))
+    throw invalid_parameter("oblique impact", "tangential velocity", v0.tangential, "finite");
+  if (options.steps < 10) throw invalid_parameter("oblique impact", "steps", options.steps, ">= 10");
+  const normal_impact normal = frictionless_impact(law, masses.normal, v0.normal);
+  const double dt = normal.duration / options.steps;
+
+  const tangential_law<Law> engine(law, friction, kappa);  // dissipation tracked
+  dynamic_state st;
+  auto contact = [&](double zeta, double xi) {
+    const step_result r = engine.step(st, zeta, xi);
+    return impact_contact_force{law.force(zeta), st.tangential_force, r.regime};
+  };
+  oblique_impact_result out{};
+  auto record = [&](const impact_trace_row& row) {
+    if (options.trace) out.trace.push_back(row);
+  };
+  impact_velocities v1{};
+  out.steps = integrate_impact(masses, v0, dt, 2 * options.steps + 10, contact, record, v1);
+  const double scale = friction * kappa * v0.normal;
+  out.chi = masses.normal / (2 * kappa * masses.tangential);
+  out.psi_in = v0.tangential / scale;
+  out.psi_out = v1.tangential / scale;
+  out.normal_velocity_out = v1.normal;
+  out.tangential_velocity_out = v1.tangential;
+  out.duration = out.steps * dt;
+  out.frictionless_duration = normal.duration;
+  out.max_approach = normal.max_approach;
+  out.max_normal_force = normal.max_force;
+  out.dissipation = st.dissipation;
+  const auto kinetic = [&](const impact_velocities& v) {
+    return 0.5 * (masses.normal * v.normal * v.normal + masses.tangential * v.tangential * v.tangential);
+  };
+  out.energy_residual = kinetic(v0) - kinetic(v1) - st.dissipation;
+  return out;
+}
+
+}  // namespace elfric
