@@ -3,6 +3,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
-cmake -S . -B build -DCMAKE_BUILD_TYPE=Release
-cmake --build build -j2
+# the scene needs the library and the CLI only (scripts/test.sh switches the tests back on)
+cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DELFRIC_BUILD_TESTS=OFF -DELFRIC_BUILD_BENCH=OFF
+cmake --build build -j2 --target elfric_cli
 build/cli/elfric

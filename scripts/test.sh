@@ -8,7 +8,7 @@ for dir in build build-asan; do
   sanitize=OFF
   [[ $dir == build-asan ]] && sanitize=ON
   echo "== $dir (ELFRIC_SANITIZE=$sanitize)"
-  cmake -S . -B "$dir" -DCMAKE_BUILD_TYPE=Release -DELFRIC_BUILD_TESTS=ON -DELFRIC_SANITIZE=$sanitize
+  cmake -S . -B "$dir" -DCMAKE_BUILD_TYPE=Release -DELFRIC_BUILD_TESTS=ON -DELFRIC_BUILD_BENCH=ON -DELFRIC_SANITIZE=$sanitize
   cmake --build "$dir" -j2
   (cd "$dir" && ctest --output-on-failure -j2)
 done
