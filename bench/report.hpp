@@ -13,6 +13,7 @@
 #include <fmt/format.h>
 
 #include "batch.hpp"
+#include "impact_accuracy.hpp"
 
 namespace elfric::bench {
 
@@ -76,6 +77,7 @@ struct report {
   std::map<std::string, std::map<std::string, cell>> table;
   std::map<std::string, std::vector<point>> length_series;
   std::vector<batch_result> batch;
+  impact_accuracy impact;
 
   /// Over the paths: mean ns per step (each path has as many steps), the largest bytes and error.
   [[nodiscard]] cell overall(const std::string& m) const {
@@ -190,7 +192,14 @@ struct report {
                        num(r.ns_per_step_1 / r.ns_per_step_2), num(1e9 / r.ns_per_step_2), num(r.bytes_per_contact),
                        i + 1 < batch.size() ? "," : "");
     }
-    o += "  ]\n}\n";
+    o += fmt::format("  ],\n  \"oblique_impact\": {{\"chi\": {}, \"psi_in\": [{}], \"methods\": [\n", num(impact.chi),
+                     join(impact.psi_in));
+    for (std::size_t i = 0; i < impact.rows.size(); ++i) {
+      const auto& r = impact.rows[i];
+      o += fmt::format("    {{\"method\": \"{}\", \"max_abs_error\": {}, \"psi_out\": [{}]}}{}\n", r.method,
+                       num(r.max_error), join(r.psi_out), i + 1 < impact.rows.size() ? "," : "");
+    }
+    o += "  ]}\n}\n";
     return o;
   }
 
@@ -226,6 +235,9 @@ struct report {
     }
     for (const auto& t : targets())
       if (t.kind.empty()) o += fmt::format("target {}: ratio {:.3g} -> {}\n", t.name, t.ratio, met(t) ? "met" : "NOT met");
+    o += fmt::format("oblique impact (chi = {:.4f}, psi_in {} ... {}): max |psi_out - exact|\n", impact.chi,
+                     impact.psi_in.front(), impact.psi_in.back());
+    for (const auto& r : impact.rows) o += fmt::format("  {:<22} {:.3g}\n", r.method, r.max_error);
     return o;
   }
 
