@@ -388,7 +388,7 @@ TEST_CASE("symbolic: cylinder (2D Hertz, lambda = a): dp/da >= 0 and the integra
                Catch::Matchers::WithinRel(to_double(p, {{E, 2.0e5}, {R, 0.05}, {a, aa}, {r, rho * aa}}), 1e-13));
 }
 
-TEST_CASE("symbolic: Winkler and brush (local laws): dp/dzeta = k_z for any profile, and the forces for the paraboloid",
+TEST_CASE("symbolic: Winkler and brush (local laws): dp/dzeta = k_z for any profile, and the forces of the closed-form profiles",
           "[symbolic][monotone][force][winkler][brush]") {
   const possymbol kz("k_z");
   // p = k_z(ζ − g(r)) inside the contact, for an arbitrary profile g: ∂p/∂ζ = k_z > 0.
@@ -407,6 +407,32 @@ TEST_CASE("symbolic: Winkler and brush (local laws): dp/dzeta = k_z for any prof
   const exmap v{{kz, 3.0e12}, {R, 0.02}, {zt, 1e-6}};
   CHECK_THAT(winkler.force(1e-6), Catch::Matchers::WithinRel(to_double(winkler_f, v), 1e-14));
   CHECK_THAT(brush.force(1e-6), Catch::Matchers::WithinRel(to_double(brush_f, v), 1e-14));
+  // Winkler cone g = r tanθ (a = ζ/tanθ), GiNaC integrates: F = πk_zζ³/(3tan²θ).
+  const possymbol tn("tan_theta_w");
+  const ex cone_f = integral(rr, 0, zt / tn, 2 * Pi * rr * kz * (zt - rr * tn)).eval_integ();
+  CHECK(identical(cone_f, Pi * kz * pow(zt, 3) / (3 * tn * tn)));
+  // Winkler power g = c rⁿ, symbolic n: a primitive verified by differentiation, then c aⁿ = ζ
+  // gives F = πk_z(n/(n + 2))ζa² (winkler.hpp).
+  const ex power_prim = 2 * Pi * kz * (zt * rr * rr / 2 - c * pow(rr, n + 2) / (n + 2));
+  CHECK(identical(power_prim.diff(rr), 2 * Pi * rr * kz * (zt - c * pow(rr, n))));
+  const ex power_f = power_prim.subs(rr == a).subs(c == zt * pow(a, -n));
+  CHECK(identical(power_f, Pi * kz * n / (n + 2) * zt * a * a));
+  // Brush rounded punch h = ((|x| − b)₊)²/(2R) (a = b + √(2Rζ)): F' = 2k_z[bζ + (2/3)ζ√(2Rζ)] (brush.hpp).
+  const ex w = sqrt(2 * R * zt);
+  const ex punch_f = 2 * (integral(rr, 0, b, kz * zt).eval_integ() +
+                          integral(rr, b, b + w, kz * (zt - pow(rr - b, 2) / (2 * R))).eval_integ());
+  CHECK(identical(punch_f, 2 * kz * (b * zt + numeric(2, 3) * zt * w)));
+  {
+    const elfric::winkler_law wc(elfric::local_profile::cone("winkler", 0.3), 3.0e12, 1.5e12);
+    const elfric::winkler_law wp(elfric::local_profile::power("winkler", 40.0, 3.0), 3.0e12, 1.5e12);
+    const elfric::brush_law bp(elfric::local_profile::rounded_punch("brush", 1e-3, 0.02), 3.0e12, 1.5e12);
+    const exmap vc{{kz, 3.0e12}, {tn, std::tan(0.3)}, {zt, 1e-6}};
+    CHECK_THAT(wc.force(1e-6), Catch::Matchers::WithinRel(to_double(cone_f, vc), 1e-14));
+    const exmap vp{{kz, 3.0e12}, {n, 3.0}, {zt, 1e-6}, {a, wp.contact_radius(1e-6)}};
+    CHECK_THAT(wp.force(1e-6), Catch::Matchers::WithinRel(to_double(power_f, vp), 1e-13));
+    const exmap vb{{kz, 3.0e12}, {b, 1e-3}, {R, 0.02}, {zt, 1e-6}};
+    CHECK_THAT(bp.force(1e-6), Catch::Matchers::WithinRel(to_double(punch_f, vb), 1e-14));
+  }
   for (double rho : {0.0, 0.4, 0.9}) {
     const double rv = rho * std::sqrt(2 * 0.02 * 1e-6);
     const double expect = to_double(kz * (zt - r * r / (2 * R)), {{kz, 3.0e12}, {R, 0.02}, {zt, 1e-6}, {r, rv}});
