@@ -19,7 +19,7 @@ struct impact_options_cli {
   double mass = -1, gyration = 0.4, friction = -1, normal_velocity = -1;
   std::optional<double> kappa;
   std::string bodies = "base", psi, tangential_velocity, plot;
-  int steps = 2000;
+  int steps = 2000, capacity = 0;
   bool trace = false;
 };
 
@@ -36,6 +36,21 @@ std::vector<double> tangential_speeds(const impact_options_cli& o, double kappa)
   std::vector<double> speeds;
   for (double psi : parse_number_list(o.psi, "--psi")) speeds.push_back(psi * o.friction * kappa * o.normal_velocity);
   return speeds;
+}
+
+/// One impact with the memory the user chose: exact (0) or a fixed number of bands.
+template <class Law>
+oblique_impact_result run_one(const Law& law, double f, double kappa, const impact_masses& m, const impact_velocities& v,
+                              const impact_options& options, int capacity) {
+  switch (capacity) {
+    case 0: return oblique_impact<Law, dynamic_state>(law, f, kappa, m, v, options);
+    case 4: return oblique_impact<Law, fixed_state<4>>(law, f, kappa, m, v, options);
+    case 8: return oblique_impact<Law, fixed_state<8>>(law, f, kappa, m, v, options);
+    case 16: return oblique_impact<Law, fixed_state<16>>(law, f, kappa, m, v, options);
+    case 32: return oblique_impact<Law, fixed_state<32>>(law, f, kappa, m, v, options);
+    case 64: return oblique_impact<Law, fixed_state<64>>(law, f, kappa, m, v, options);
+    default: throw input_error(fmt::format("--capacity = {} must be one of 4, 8, 16, 32, 64 (or 0: exact)", capacity));
+  }
 }
 
 std::string run_impact(const impact_options_cli& o) {
@@ -55,7 +70,7 @@ std::string run_impact(const impact_options_cli& o) {
           if (o.trace && speeds.size() != 1) throw input_error("--trace takes a single --psi or --vt");
           std::vector<oblique_impact_result> results;
           for (double vt : speeds)
-            results.push_back(oblique_impact(l, o.friction, kappa, masses, {o.normal_velocity, vt}, {o.steps, o.trace}));
+            results.push_back(run_one(l, o.friction, kappa, masses, {o.normal_velocity, vt}, {o.steps, o.trace}, o.capacity));
           if (!o.plot.empty()) {  // before any output: a failed plot leaves stdout empty
             plot_series engine{"elastic, history engine", {}, {}, "linespoints lw 2 pt 7 ps 0.6"};
             plot_series rigid{"rigid Coulomb", {}, {}, "lines lw 1 dt 2"};
@@ -108,6 +123,8 @@ void add_impact_command(CLI::App& root, command& selected) {
   sub->add_option("--psi", o->psi, "incidences psi1,psi2,...: v_t = psi f kappa v_n");
   sub->add_option("--vt", o->tangential_velocity, "tangential contact-point speeds v1,v2,... (sliding + spin)");
   sub->add_option("--steps", o->steps, "time steps per frictionless contact duration")->capture_default_str();
+  sub->add_option("--capacity", o->capacity, "fixed memory of 4, 8, 16, 32 or 64 bands (default 0: exact)")
+      ->capture_default_str();
   sub->add_flag("--trace", o->trace, "print t,zeta,xi,Fz,Fx,regime for each step of one impact");
   sub->add_option("--plot", o->plot, "also render psi_out(psi_in) against rigid Coulomb to FILE.svg or FILE.png");
   sub->footer(law_list_help());

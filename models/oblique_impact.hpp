@@ -96,7 +96,9 @@ struct impact_contact_force {
   step_regime regime;
 };
 
-template <NormalLaw Law>
+/// The engine keeps its memory in `State`: dynamic_state (exact) or fixed_state<N> (merges
+/// its cheapest pair when full, as a DEM host with a fixed per-contact budget would).
+template <NormalLaw Law, class State = dynamic_state>
   requires Law::has_finite_approach
 oblique_impact_result oblique_impact(const Law& law, double friction, double kappa, const impact_masses& masses,
                                      const impact_velocities& v0, const impact_options& options = {}) {
@@ -109,7 +111,7 @@ oblique_impact_result oblique_impact(const Law& law, double friction, double kap
   const double dt = normal.duration / options.steps;
 
   const tangential_law<Law> engine(law, friction, kappa);  // dissipation tracked
-  dynamic_state st;
+  State st;
   auto contact = [&](double zeta, double xi) {
     const step_result r = engine.step(st, zeta, xi);
     return impact_contact_force{law.force(zeta), st.tangential_force, r.regime};

@@ -108,6 +108,24 @@ TEST_CASE("oblique impact: energy balance, second-order convergence, and the spr
   }
 }
 
+TEST_CASE("oblique impact: fixed memory converges to the exact engine as the capacity grows", "[impact]") {
+  // Each loading step with a new stick ratio adds a band (about half the 2000 steps), so a fixed
+  // stack merges throughout; the merge bound keeps F_x close, and ψ_out follows.
+  const steel_sphere s;
+  for (const double psi : {0.5, 2.0, 4.0}) {
+    INFO("psi_in = " << psi);
+    const auto run = [&]<class State>(State) {
+      return oblique_impact<hertz_law, State>(s.law, s.friction, s.kappa, s.masses, s.at(psi), {2000}).psi_out;
+    };
+    const double exact = run(dynamic_state{});
+    const double e4 = std::abs(run(fixed_state<4>{}) - exact), e16 = std::abs(run(fixed_state<16>{}) - exact),
+                 e64 = std::abs(run(fixed_state<64>{}) - exact);
+    CHECK(e16 < 1e-3);  // measured <= 5.4e-4 over psi_in = 0.25 ... 8 (docs/performance.md)
+    CHECK(e64 <= e16);
+    CHECK(e16 <= e4);
+  }
+}
+
 TEST_CASE("oblique impact: bad input names the parameter", "[impact][bad-input]") {
   const steel_sphere s;
   CHECK_THROWS_WITH(impact_masses::body_on_base(-1, 0.4), Catch::Matchers::Contains("mass = -1"));

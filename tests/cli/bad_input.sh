@@ -44,4 +44,5 @@ expect "exactly one of --psi and --vt" "--vt" -- impact --law hertz --param R=0.
 expect "--trace" "single" -- impact --law hertz --param R=0.01 --body $body --friction 0.3 --mass 0.03 --vn 0.1 --psi 1,2 --trace
 expect "cylinder" "no finite approach" -- impact --law cylinder --param R=0.01 --body $body --friction 0.3 --mass 0.03 --vn 0.1 --psi 1
 expect "steps" "= 3" -- impact --law hertz --param R=0.01 --body $body --friction 0.3 --mass 0.03 --vn 0.1 --psi 1 --steps 3
+expect "--capacity" "= 5" -- impact --law hertz --param R=0.01 --body $body --friction 0.3 --mass 0.03 --vn 0.1 --psi 1 --capacity 5
 exit $fail
