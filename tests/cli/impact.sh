@@ -20,7 +20,8 @@ for case in "0.5 stuck" "2 gross-slip"; do
     END { if (!bad && last > 0) bad = "trace ends in contact"; if (!bad && (n < 190 || n > 210)) bad = n " steps"
           if (bad) { print bad; exit 1 } }'
 done
-scene=$(cd "$(mktemp -d)" && "$elfric")
+tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
+scene=$(cd "$tmp" && "$elfric")
 echo "$scene" | grep -q "^# oblique impact of the two spheres"
 echo "$scene" | grep -q "impact.svg"
 echo "impact: ok"
