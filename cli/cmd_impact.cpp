@@ -89,11 +89,12 @@ std::string run_impact(const impact_options_cli& o) {
                                  row.normal_force, row.tangential_force, regime_name(row.regime));
             return out;
           }
-          out = "psi_in,psi_out,vt_in,vt_out,vn_out,chi,duration,max_Fz,dissipation,energy_residual\n";
+          out = "psi_in,psi_out,vt_in,vt_out,vn_out,chi,duration,max_Fz,dissipation,energy_residual,Jn,Jt\n";
           for (const auto& r : results)
-            out += fmt::format("{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.3e}\n", r.psi_in,
-                               r.psi_out, r.psi_in * o.friction * kappa * o.normal_velocity, r.tangential_velocity_out,
-                               r.normal_velocity_out, r.chi, r.duration, r.max_normal_force, r.dissipation, r.energy_residual);
+            out += fmt::format("{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.3e},{:.17g},{:.17g}\n",
+                               r.psi_in, r.psi_out, r.psi_in * o.friction * kappa * o.normal_velocity,
+                               r.tangential_velocity_out, r.normal_velocity_out, r.chi, r.duration, r.max_normal_force,
+                               r.dissipation, r.energy_residual, r.normal_impulse, r.tangential_impulse);
           return out;
         }
       },
@@ -109,7 +110,8 @@ void add_impact_command(CLI::App& root, command& selected) {
                   "integrated in time (velocity Verlet over exact straight segments), one row per incidence:\n"
                   "psi = v_t/(f kappa v_n) before and after, chi = M_n/(2 kappa M_t) (sliding throughout for\n"
                   "psi_in >= 4 chi - 1: psi_out = psi_in - 4 chi), energy_residual = kinetic energy lost minus\n"
-                  "the friction work (the integrator's error). --trace: the time history of one impact.\n") +
+                  "the friction work (the integrator's error), Jn, Jt = impulses on the body (its centre and\n"
+                  "spin change by -Jt/m and -Jt rho/I). --trace: the time history of one impact.\n") +
           units_note);
   add_law_options(*sub, o->law);
   sub->add_option("--mass", o->mass, "mass m of the (each) body")->required();

@@ -60,6 +60,9 @@ struct oblique_impact_result {
   double normal_velocity_out, tangential_velocity_out;  ///< v_n,out < 0: rebound
   double duration;                                      ///< time in contact
   double frictionless_duration, max_approach, max_normal_force;
+  /// Impulses on the body from the base (or the other body): J_n = M_n(v_n,in − v_n,out) and
+  /// J_t = M_t(v_t,in − v_t,out). A body's centre and spin follow: Δv_x = −J_t/m, Δω = −J_tρ/I.
+  double normal_impulse, tangential_impulse;
   double dissipation;      ///< friction work (the engine's exact per-step dissipation)
   double energy_residual;  ///< kinetic energy in − out − dissipation (the integrator's error)
   int steps;
@@ -132,6 +135,8 @@ oblique_impact_result oblique_impact(const Law& law, double friction, double kap
   out.frictionless_duration = normal.duration;
   out.max_approach = normal.max_approach;
   out.max_normal_force = normal.max_force;
+  out.normal_impulse = masses.normal * (v0.normal - v1.normal);
+  out.tangential_impulse = masses.tangential * (v0.tangential - v1.tangential);
   out.dissipation = st.dissipation;
   const auto kinetic = [&](const impact_velocities& v) {
     return 0.5 * (masses.normal * v.normal * v.normal + masses.tangential * v.tangential * v.tangential);

@@ -64,6 +64,8 @@ TEST_CASE("oblique impact: sliding throughout gives psi_out = psi_in - 4 chi, fr
     CHECK_THAT(r.tangential_velocity_out - s.at(psi).tangential,
                WithinRel(s.friction * s.masses.normal / s.masses.tangential * dvn, 1e-12));
     CHECK_THAT(r.psi_out, WithinAbs(psi - 4 * chi, 1e-8));  // the rebound speed is V to O(dt²) = 1e-9
+    CHECK_THAT(r.tangential_impulse, WithinRel(s.friction * r.normal_impulse, 1e-12));  // J_t = f J_n
+    CHECK_THAT(r.normal_impulse, WithinRel(2 * s.masses.normal * s.speed, 1e-8));
   }
   // Just below the threshold the contact sticks before the end, so the friction impulse falls
   // short of f times the normal one.
