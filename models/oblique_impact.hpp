@@ -1,6 +1,5 @@
 // The oblique impact of elastic bodies with friction: normal law + the history engine, integrated in time (Maw, Barber & Fawcett 1976, Wear 38:101; 1981, J. Lubr. Technol. 103:74).
 #pragma once
-#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -53,8 +52,9 @@ struct impact_trace_row {
 
 /// Outcome of one impact. Dimensionless as in Maw, Barber & Fawcett: χ = M_n/(2κM_t),
 /// ψ = v_t/(fκ v_n,in) before (psi_in) and after (psi_out). A rigid Coulomb model gives
-/// ψ_out = ψ_in − 4χ (sliding throughout, ψ_in >= 4χ) or 0 (rolling off); elastic
-/// compliance makes ψ_out negative for small ψ_in.
+/// ψ_out = ψ_in − 4χ (sliding throughout, ψ_in >= 4χ) or 0 (rolling off); with elastic
+/// compliance the contact slides throughout from ψ_in = 4χ − 1 on, and below that the
+/// tangential oscillation can reverse the contact point (ψ_out < 0; docs/impact.md).
 struct oblique_impact_result {
   double chi, psi_in, psi_out;
   double normal_velocity_out, tangential_velocity_out;  ///< v_n,out < 0: rebound
