@@ -109,7 +109,8 @@ oblique_impact_result oblique_impact(const Law& law, double friction, double kap
   detail::require_positive("oblique impact", "normal velocity", v0.normal);
   if (!std::isfinite(v0.tangential))
     throw invalid_parameter("oblique impact", "tangential velocity", v0.tangential, "finite");
-  if (options.steps < 10) throw invalid_parameter("oblique impact", "steps", options.steps, ">= 10");
+  if (options.steps < 10 || options.steps > 10'000'000)  // the trace keeps 48 bytes a step
+    throw invalid_parameter("oblique impact", "steps", options.steps, "in [10, 1e7]");
   const normal_impact normal = frictionless_impact(law, masses.normal, v0.normal);
   const double dt = normal.duration / options.steps;
 

@@ -137,4 +137,6 @@ TEST_CASE("oblique impact: bad input names the parameter", "[impact][bad-input]"
   CHECK_THROWS_WITH(oblique_impact(s.law, s.friction, s.kappa, s.masses, {1, std::nan("")}),
                     Catch::Matchers::Contains("tangential velocity = nan"));
   CHECK_THROWS_WITH(oblique_impact(s.law, s.friction, s.kappa, s.masses, s.at(1), {5}), Catch::Matchers::Contains("steps = 5"));
+  CHECK_THROWS_WITH(oblique_impact(s.law, s.friction, s.kappa, s.masses, s.at(1), {20'000'000}),
+                    Catch::Matchers::Contains("steps = 20000000"));
 }
