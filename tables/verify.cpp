@@ -18,6 +18,8 @@
 #include <elfric/laws/law_access.hpp>
 #include <elfric/laws/power_law.hpp>
 #include <elfric/models/material.hpp>
+#include <elfric/models/normal_impact.hpp>
+#include <elfric/models/oblique_impact.hpp>
 #include <elfric/models/parse.hpp>
 
 namespace elfric {
@@ -115,6 +117,16 @@ const std::vector<quantity>& quantities() {
        [](const inputs& in) { return flat_punch_law(in.at("E"), in.at("a")).force(in.at("zeta")); }},
       {"cone_force", "E,theta,zeta",
        [](const inputs& in) { return cone_law(in.at("E"), in.at("theta")).force(in.at("zeta")); }},
+      {"impact_chi", "nu,gyration",
+       [](const inputs& in) {  // χ = M_n/(2κM_t) of a body on a half-space of its own material
+         const impact_masses m = impact_masses::body_on_base(1, in.at("gyration"));
+         return m.normal / (2 * contact_pair::equal(material(1, in.at("nu"))).compliance_ratio() * m.tangential);
+       }},
+      {"hertz_impact_time", "E,R,m,V",
+       [](const inputs& in) {  // t_c V/ζ_max of the frictionless Hertz impact
+         const normal_impact n = frictionless_impact(hertz_law(in.at("E"), in.at("R")), in.at("m"), in.at("V"));
+         return n.duration * in.at("V") / n.max_approach;
+       }},
   };
   return list;
 }
