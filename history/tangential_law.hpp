@@ -446,16 +446,15 @@ class tangential_law {
       return {law_.stiffness(b) - ka, m1, m2};
     }
     // Thin piece: the remainders cancel to (w/b)² of their terms; integrate F''(h)(b − h)^m
-    // by 3-point Gauss–Legendre instead, F'' by a central difference of the stiffness
-    // (relative error ~1e-11, against eps·(b/w)² for the closed form).
+    // by 3-point Gauss–Legendre instead, F'' the law's closed form where it has one (else a
+    // central difference of the stiffness, relative error ~1e-11; law_access.hpp).
     const double half = 0.5 * w, mid = a + half, node = half * std::sqrt(0.6);
     moments m{law_.stiffness(b) - ka, 0, 0};
     for (const auto& [h, weight] : {std::pair{mid - node, 5.0 / 9}, std::pair{mid, 8.0 / 9}, std::pair{mid + node, 5.0 / 9}}) {
-      const double step = 6e-6 * h;
-      const double curvature = (law_.stiffness(h + step) - law_.stiffness(h - step)) / (2 * step);
+      const double k2 = curvature(law_, h);
       const double y = b - h;
-      m.m1 += weight * half * curvature * y;
-      m.m2 += weight * half * curvature * y * y;
+      m.m1 += weight * half * k2 * y;
+      m.m2 += weight * half * k2 * y * y;
     }
     return m;
   }

@@ -39,6 +39,10 @@ class hertz_law {
     using std::sqrt;
     return zeta > 0 ? T(stiffness_coef_) * sqrt(zeta) : T(0);
   }
+  /// F'' = E*√R/√ζ.
+  [[nodiscard]] double curvature(double zeta) const noexcept {
+    return zeta > 0 ? 0.5 * stiffness_coef_ / std::sqrt(zeta) : 0.0;
+  }
   template <class T>
   [[nodiscard]] T contact_radius(T zeta) const noexcept {
     using std::sqrt;

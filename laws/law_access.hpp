@@ -49,6 +49,18 @@ double force_difference(const L& law, double lambda1, double lambda2) noexcept {
   }
 }
 
+/// F_z''(λ), the derivative of the stiffness: the law's closed form, else a central
+/// difference of the stiffness with step 6e-6 λ (relative error ~1e-11 for smooth laws).
+template <NormalLaw L>
+double curvature(const L& law, double lambda) noexcept {
+  if constexpr (requires { { law.curvature(lambda) } noexcept; }) {
+    return law.curvature(lambda);
+  } else {
+    const double step = 6e-6 * lambda;
+    return (law.stiffness(lambda + step) - law.stiffness(lambda - step)) / (2 * step);
+  }
+}
+
 /// F_z(λ) − F_z(λ − w) for a width w known exactly (a slip front's depth below λ): no
 /// rounding of λ − w enters. The law's closed form; else its force_difference (which sees
 /// λ − w rounded, i.e. an error of ulp(λ)·F'); else the stiffness integrated over the width.

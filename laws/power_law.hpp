@@ -60,6 +60,10 @@ class power_law {
   [[nodiscard]] T stiffness(T zeta) const noexcept {
     return T(2 * modulus_) * contact_radius(zeta);
   }
+  /// F'' = 2E* a/(nζ) (a ∝ ζ^{1/n}).
+  [[nodiscard]] double curvature(double zeta) const noexcept {
+    return zeta > 0 ? 2 * modulus_ * contact_radius(zeta) / (n_ * zeta) : 0.0;
+  }
   template <class T>
   [[nodiscard]] T pressure(T r, T zeta) const noexcept {
     using std::abs;
@@ -176,6 +180,7 @@ class cone_law {
   [[nodiscard]] T stiffness(T zeta) const noexcept {
     return zeta > 0 ? T(2 * force_coef_) * zeta : T(0);
   }
+  [[nodiscard]] double curvature(double zeta) const noexcept { return zeta > 0 ? 2 * force_coef_ : 0.0; }
   template <class T>
   [[nodiscard]] T pressure(T r, T zeta) const noexcept {
     using std::abs, std::acosh;
@@ -228,6 +233,7 @@ class flat_punch_law {
   [[nodiscard]] T force(T zeta) const noexcept { return zeta > 0 ? T(k_) * zeta : T(0); }
   template <class T>
   [[nodiscard]] T stiffness(T zeta) const noexcept { return zeta > 0 ? T(k_) : T(0); }
+  [[nodiscard]] double curvature(double) const noexcept { return 0.0; }  // F' is constant in contact
   template <class T>
   [[nodiscard]] T pressure(T r, T zeta) const noexcept {
     using std::abs, std::sqrt;

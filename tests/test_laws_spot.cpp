@@ -170,6 +170,9 @@ TEMPLATE_LIST_TEST_CASE("autodiff derivative of force equals stiffness", "[spot]
       const auto f = law.force(make_fvar<double, 1>(lambda));
       CHECK_THAT(f.derivative(0), WithinRel(law.force(lambda), 1e-15));
       CHECK_THAT(f.derivative(1), WithinRel(law.stiffness(lambda), 1e-13));
+      // the closed-form curvature F'' against the second derivative by autodiff
+      const auto f2 = law.force(make_fvar<double, 2>(lambda));
+      CHECK_THAT(elfric::curvature(law, lambda), WithinAbs(f2.derivative(2), 1e-13 * std::abs(f2.derivative(2))));
     }
   }
 }
