@@ -92,8 +92,8 @@ TEST_CASE("Mindlin cyclic energy, and its small-amplitude limit", "[history][min
     engine.step_tangential(st, -mindlin_xi(q));
     engine.step_tangential(st, mindlin_xi(q));
     const double w = st.dissipation - before;
-    INFO("q = " << q);
-    CHECK_THAT(w, WithinRel(mindlin_energy(q), 1e-9));
+    INFO("q = " << q << " rel err " << std::abs(w / mindlin_energy(q) - 1));
+    CHECK_THAT(w, WithinRel(mindlin_energy(q), 1e-10));  // measured <= 3.1e-11 (q = 0.05), 3.6e-12 at q = 1e-3
   }
   // W ≈ X Q*³/(36 a f P) for small q (closed_forms.md §7): relative error O(q).
   const double q = 1e-4, p = sphere.force(zeta), a = sphere.contact_radius(zeta);
