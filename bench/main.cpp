@@ -216,26 +216,25 @@ void register_length_scaling(suite& b, const setting& s) {
 /// Every tangential model of the table in the same oblique impact (impact_accuracy.hpp); the
 /// exact engine first (the reference). Smoke mode: two incidences, no 1000-spring bed.
 impact_accuracy oblique_impacts(const setting& s, bool smoke) {
-  impact_accuracy acc;
-  for (int i = 1; i <= (smoke ? 2 : 32); ++i) acc.psi_in.push_back(0.25 * i * (smoke ? 8 : 1));
+  std::vector<double> psi;
+  for (int i = 1; i <= (smoke ? 2 : 32); ++i) psi.push_back(0.25 * i * (smoke ? 8 : 1));
+  impact_accuracy acc(s.law, s.f, s.kappa, psi);
   const auto engine = [&](auto storage, double delta) {
     return engine_method<decltype(storage)>(s.law, s.f, s.kappa, history_options{delta, false});
   };
-  acc.add("exact", engine(dynamic_bands{}, 0), s.law, s.f, s.kappa);
-  acc.add("capacity-4", engine(fixed_bands<4>{}, 0), s.law, s.f, s.kappa);
-  acc.add("capacity-8", engine(fixed_bands<8>{}, 0), s.law, s.f, s.kappa);
-  acc.add("capacity-16", engine(fixed_bands<16>{}, 0), s.law, s.f, s.kappa);
-  acc.add("capacity-32", engine(fixed_bands<32>{}, 0), s.law, s.f, s.kappa);
-  acc.add("merge-1e-2", engine(dynamic_bands{}, 1e-2), s.law, s.f, s.kappa);
-  acc.add("merge-1e-4", engine(dynamic_bands{}, 1e-4), s.law, s.f, s.kappa);
-  const double extent = 1.001 * impact_accuracy::max_approach(s.law);
+  acc.add("exact", engine(dynamic_bands{}, 0));
+  acc.add("capacity-4", engine(fixed_bands<4>{}, 0));
+  acc.add("capacity-8", engine(fixed_bands<8>{}, 0));
+  acc.add("capacity-16", engine(fixed_bands<16>{}, 0));
+  acc.add("capacity-32", engine(fixed_bands<32>{}, 0));
+  acc.add("merge-1e-2", engine(dynamic_bands{}, 1e-2));
+  acc.add("merge-1e-4", engine(dynamic_bands{}, 1e-4));
   for (std::size_t n : {std::size_t{100}, std::size_t{1000}})
     if (!smoke || n == 100)
-      acc.add(fmt::format("spring-bed-{}", n), spring_bed_method(s.law, s.f, s.kappa, extent, n), s.law, s.f, s.kappa);
+      acc.add(fmt::format("spring-bed-{}", n), spring_bed_method(s.law, s.f, s.kappa, 1.001 * acc.max_approach(), n));
   const tangential_law<hertz_law> reference(s.law, s.f, s.kappa, {0, false});
-  acc.add("lookup-table", competitor_method<monotone_table>(monotone_table(reference, s.zeta0, 64)), s.law, s.f, s.kappa);
-  acc.add("dem-shortcut", competitor_method<dem_shortcut>(dem_shortcut(s.law, s.f, s.pair.effective_shear_modulus())),
-          s.law, s.f, s.kappa);
+  acc.add("lookup-table", competitor_method<monotone_table>(monotone_table(reference, s.zeta0, 64)));
+  acc.add("dem-shortcut", competitor_method<dem_shortcut>(dem_shortcut(s.law, s.f, s.pair.effective_shear_modulus())));
   return acc;
 }
 

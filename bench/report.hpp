@@ -192,12 +192,12 @@ struct report {
                        num(r.ns_per_step_1 / r.ns_per_step_2), num(1e9 / r.ns_per_step_2), num(r.bytes_per_contact),
                        i + 1 < batch.size() ? "," : "");
     }
-    o += fmt::format("  ],\n  \"oblique_impact\": {{\"chi\": {}, \"psi_in\": [{}], \"methods\": [\n", num(impact.chi),
-                     join(impact.psi_in));
-    for (std::size_t i = 0; i < impact.rows.size(); ++i) {
-      const auto& r = impact.rows[i];
+    o += fmt::format("  ],\n  \"oblique_impact\": {{\"chi\": {}, \"psi_in\": [{}], \"methods\": [\n", num(impact.chi()),
+                     join(impact.psi_in()));
+    for (std::size_t i = 0; i < impact.rows().size(); ++i) {
+      const auto& r = impact.rows()[i];
       o += fmt::format("    {{\"method\": \"{}\", \"max_abs_error\": {}, \"psi_out\": [{}]}}{}\n", r.method,
-                       num(r.max_error), join(r.psi_out), i + 1 < impact.rows.size() ? "," : "");
+                       num(r.max_error), join(r.psi_out), i + 1 < impact.rows().size() ? "," : "");
     }
     o += "  ]}\n}\n";
     return o;
@@ -235,9 +235,9 @@ struct report {
     }
     for (const auto& t : targets())
       if (t.kind.empty()) o += fmt::format("target {}: ratio {:.3g} -> {}\n", t.name, t.ratio, met(t) ? "met" : "NOT met");
-    o += fmt::format("oblique impact (chi = {:.4f}, psi_in {} ... {}): max |psi_out - exact|\n", impact.chi,
-                     impact.psi_in.front(), impact.psi_in.back());
-    for (const auto& r : impact.rows) o += fmt::format("  {:<22} {:.3g}\n", r.method, r.max_error);
+    o += fmt::format("oblique impact (chi = {:.4f}, psi_in {} ... {}): max |psi_out - exact|\n", impact.chi(),
+                     impact.psi_in().front(), impact.psi_in().back());
+    for (const auto& r : impact.rows()) o += fmt::format("  {:<22} {:.3g}\n", r.method, r.max_error);
     return o;
   }
 

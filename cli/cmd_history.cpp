@@ -48,19 +48,6 @@ path_output run_path(const tangential_law<Law>& engine, const load_path& path) {
   return result;
 }
 
-template <class Law>
-path_output run_with_capacity(const tangential_law<Law>& engine, const load_path& path, int capacity) {
-  switch (capacity) {
-    case 0: return run_path<dynamic_state>(engine, path);
-    case 4: return run_path<fixed_state<4>>(engine, path);
-    case 8: return run_path<fixed_state<8>>(engine, path);
-    case 16: return run_path<fixed_state<16>>(engine, path);
-    case 32: return run_path<fixed_state<32>>(engine, path);
-    case 64: return run_path<fixed_state<64>>(engine, path);
-    default: throw input_error(fmt::format("--capacity = {} must be one of 4, 8, 16, 32, 64 (or 0: exact)", capacity));
-  }
-}
-
 std::string run_history(const history_options_cli& o) {
   const auto [pair, law, control] = validate(o);
   return std::visit(
@@ -70,7 +57,8 @@ std::string run_history(const history_options_cli& o) {
         const tangential_law<L> engine(l, o.friction, compliance_ratio_for(l, pair, o.kappa),
                                        history_options{o.merge_tolerance, true});
         const load_path path = read_load_path(o.path, control);  // after validating the options
-        path_output result = run_with_capacity(engine, path, o.capacity);
+        path_output result =
+            with_capacity(o.capacity, [&]<class State>(State) { return run_path<State>(engine, path); });
         if (!o.plot.empty())  // before any output: a failed plot leaves stdout empty
           render_plot(o.plot, {"Tangential force along the path", result.has_xi ? "xi" : "Fz", "Fx",
                                {std::move(result.loop)}, ""});

@@ -38,26 +38,8 @@ std::vector<double> tangential_speeds(const impact_options_cli& o, double kappa)
   return speeds;
 }
 
-/// One impact with the memory the user chose: exact (0) or a fixed number of bands.
-template <class Law>
-oblique_impact_result run_one(const Law& law, double f, double kappa, const impact_masses& m, const impact_velocities& v,
-                              const impact_options& options, int capacity) {
-  switch (capacity) {
-    case 0: return oblique_impact<Law, dynamic_state>(law, f, kappa, m, v, options);
-    case 4: return oblique_impact<Law, fixed_state<4>>(law, f, kappa, m, v, options);
-    case 8: return oblique_impact<Law, fixed_state<8>>(law, f, kappa, m, v, options);
-    case 16: return oblique_impact<Law, fixed_state<16>>(law, f, kappa, m, v, options);
-    case 32: return oblique_impact<Law, fixed_state<32>>(law, f, kappa, m, v, options);
-    case 64: return oblique_impact<Law, fixed_state<64>>(law, f, kappa, m, v, options);
-    default: throw input_error(fmt::format("--capacity = {} must be one of 4, 8, 16, 32, 64 (or 0: exact)", capacity));
-  }
-}
-
 std::string run_impact(const impact_options_cli& o) {
-  const auto pair = make_pair(o.law.bodies);
-  const any_law law = make_law(o.law, pair);
-  check_friction(o.friction);
-  check_kappa(o.kappa);
+  const auto [pair, law] = validate_law(o.law, o.friction, o.kappa);
   const impact_masses masses = masses_of(o);
   return std::visit(
       [&](const auto& l) -> std::string {
@@ -70,13 +52,15 @@ std::string run_impact(const impact_options_cli& o) {
           if (o.trace && speeds.size() != 1) throw input_error("--trace takes a single --psi or --vt");
           std::vector<oblique_impact_result> results;
           for (double vt : speeds)
-            results.push_back(run_one(l, o.friction, kappa, masses, {o.normal_velocity, vt}, {o.steps, o.trace}, o.capacity));
+            results.push_back(with_capacity(o.capacity, [&]<class State>(State) {
+              return oblique_impact<L, State>(l, o.friction, kappa, masses, {o.normal_velocity, vt}, {o.steps, o.trace});
+            }));
           if (!o.plot.empty()) {  // before any output: a failed plot leaves stdout empty
             plot_series engine{"elastic, history engine", {}, {}, "linespoints lw 2 pt 7 ps 0.6"};
             plot_series rigid{"rigid Coulomb", {}, {}, "lines lw 1 dt 2"};
             for (const auto& r : results) {
               engine.x.push_back(r.psi_in), engine.y.push_back(r.psi_out);
-              rigid.x.push_back(r.psi_in), rigid.y.push_back(r.psi_in > 4 * r.chi ? r.psi_in - 4 * r.chi : 0.0);
+              rigid.x.push_back(r.psi_in), rigid.y.push_back(rigid_coulomb_psi_out(r.psi_in, r.chi));
             }
             render_plot(o.plot, {fmt::format("Oblique impact, chi = {:.4g}", results.front().chi), "psi_{in} = v_t/(f kappa v_n)",
                                  "psi_{out}", {engine, rigid}, ""});

@@ -61,18 +61,43 @@ inline void add_path_options(CLI::App& sub, path_options& o, const std::string& 
   sub.add_option("--plot", o.plot, plot_help);
 }
 
-/// The law, its bodies and the control mode, validated before any file is read.
+/// The law and its bodies, with f and κ validated: what every engine-driven subcommand needs.
+struct law_setup {
+  std::optional<contact_pair> pair;
+  any_law law;
+};
+inline law_setup validate_law(const law_options& law, double friction, const std::optional<double>& kappa) {
+  auto pair = make_pair(law.bodies);
+  any_law made = make_law(law, pair);
+  check_friction(friction);
+  check_kappa(kappa);
+  return {std::move(pair), std::move(made)};
+}
+
+/// The same plus the control mode, validated before any file is read.
 struct path_setup {
   std::optional<contact_pair> pair;
   any_law law;
   path_control control;
 };
 inline path_setup validate(const path_options& o) {
-  auto pair = make_pair(o.law.bodies);
-  any_law law = make_law(o.law, pair);
-  check_friction(o.friction);
-  check_kappa(o.kappa);
+  auto [pair, law] = validate_law(o.law, o.friction, o.kappa);
   return {std::move(pair), std::move(law), parse_control(o.control)};
+}
+
+/// Calls run(State{}) with the engine memory --capacity names: dynamic_state for 0 (exact),
+/// fixed_state<N> for N = 4, 8, 16, 32, 64.
+template <class Run>
+auto with_capacity(int capacity, Run&& run) {
+  switch (capacity) {
+    case 0: return run(dynamic_state{});
+    case 4: return run(fixed_state<4>{});
+    case 8: return run(fixed_state<8>{});
+    case 16: return run(fixed_state<16>{});
+    case 32: return run(fixed_state<32>{});
+    case 64: return run(fixed_state<64>{});
+    default: throw input_error(fmt::format("--capacity = {} must be one of 4, 8, 16, 32, 64 (or 0: exact)", capacity));
+  }
 }
 
 /// κ: the option, else the law's own (local laws: k_z/k_x), else the bodies' E*/(4G*).

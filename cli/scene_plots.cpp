@@ -1,7 +1,5 @@
 // The default scene's plots: the hysteresis loop F_x(ξ), the tractions q(x) beside p(x) and f·p(x), the stick/slip map and the oblique impacts.
-#include <cmath>
 #include <filesystem>
-#include <numbers>
 
 #include <fmt/format.h>
 
@@ -67,8 +65,7 @@ std::string write_scene_plots(const sphere_scene& scene, const std::string& dir)
              "c/a (1 stuck, 0 gross slip)", t.zeta.nodes(), t.xi.nodes(), ratio);
 
   // Oblique impacts: ψ_out(ψ_in) over 0 … 8 against rigid Coulomb.
-  const double mass = scene.density * 4.0 / 3.0 * std::numbers::pi * std::pow(scene.radius, 3);
-  const auto masses = impact_masses::equal_bodies(mass, 0.4);
+  const impact_masses masses = scene.impact_bodies();
   plot_series elastic{"elastic, history engine", {}, {}, "lines lw 2.5 lc rgb '#2166ac'"},
       rigid{"rigid Coulomb", {}, {}, "lines lw 1.5 dt 2 lc rgb '#444444'"};
   for (int i = 1; i <= 160; ++i) {
@@ -76,7 +73,7 @@ std::string write_scene_plots(const sphere_scene& scene, const std::string& dir)
     const oblique_impact_result o =
         oblique_impact(engine.law(), scene.friction, pair.compliance_ratio(), masses, {scene.impact_speed, vt});
     elastic.x.push_back(psi), elastic.y.push_back(o.psi_out);
-    rigid.x.push_back(psi), rigid.y.push_back(psi > 4 * o.chi ? psi - 4 * o.chi : 0.0);
+    rigid.x.push_back(psi), rigid.y.push_back(rigid_coulomb_psi_out(psi, o.chi));
   }
   render_plot(file("impact.svg"), {"Oblique impact of the two spheres", "psi_{in} = v_t/(f kappa v_n)", "psi_{out}", {elastic, rigid}, ""});
   return fmt::format("\n# plots written to {}/: hysteresis.svg, traction.svg, stick_slip_map.svg, impact.svg\n", dir);

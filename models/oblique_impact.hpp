@@ -1,6 +1,7 @@
 // The oblique impact of elastic bodies with friction: normal law + the history engine, integrated in time (Maw, Barber & Fawcett 1976, Wear 38:101; 1981, J. Lubr. Technol. 103:74).
 #pragma once
 #include <cmath>
+#include <numbers>
 #include <vector>
 
 #include <fmt/format.h>
@@ -34,6 +35,19 @@ struct impact_masses {
     detail::require_positive("oblique impact", "gyration ratio I/(m rho^2)", gyration);
   }
 };
+
+/// The mass of a solid sphere, ρ(4/3)πR³.
+inline double solid_sphere_mass(double density, double radius) {
+  detail::require_positive("oblique impact", "density", density);
+  detail::require_positive("oblique impact", "radius", radius);
+  return density * 4.0 / 3.0 * std::numbers::pi * radius * radius * radius;
+}
+
+/// Rigid Coulomb's ψ_out: sliding throughout (ψ_out = ψ_in − 4χ) while |ψ_in| > 4χ, else the
+/// contact point stops and the body rolls off (ψ_out = 0).
+inline double rigid_coulomb_psi_out(double psi_in, double chi) noexcept {
+  return std::abs(psi_in) > 4 * chi ? psi_in - std::copysign(4 * chi, psi_in) : 0.0;
+}
 
 /// Approach speed v_n > 0 and tangential speed v_t of the contact point (sliding + spin) at first touch.
 struct impact_velocities {

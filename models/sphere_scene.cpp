@@ -1,7 +1,6 @@
 #include <elfric/models/sphere_scene.hpp>
 
 #include <cmath>
-#include <numbers>
 
 #include <elfric/history/tangential_law.hpp>
 #include <elfric/laws/errors.hpp>
@@ -13,16 +12,15 @@
 namespace elfric {
 
 void sphere_scene::add_impacts(const hertz_law& law, double kappa, sphere_scene_report& r) const {
-  detail::require_positive("sphere scene", "density", density);
   r.impact_speed = impact_speed;
-  r.impact_mass = density * 4.0 / 3.0 * std::numbers::pi * radius * radius * radius;
-  const auto masses = impact_masses::equal_bodies(r.impact_mass, 0.4);
+  r.impact_mass = solid_sphere_mass(density, radius);
+  const impact_masses masses = impact_bodies();
   for (double psi : impact_incidences) {
     const double vt = psi * friction * kappa * impact_speed;
     const oblique_impact_result o = oblique_impact(law, friction, kappa, masses, {impact_speed, vt});
     const double kinetic_t = 0.5 * masses.tangential * vt * vt;
     r.chi = o.chi, r.impact_duration = o.frictionless_duration;
-    r.impacts.push_back({psi, o.psi_out, psi > 4 * o.chi ? psi - 4 * o.chi : 0.0, o.dissipation / kinetic_t,
+    r.impacts.push_back({psi, o.psi_out, rigid_coulomb_psi_out(psi, o.chi), o.dissipation / kinetic_t,
                          o.energy_residual / kinetic_t});
   }
 }

@@ -3,6 +3,7 @@
 #include <vector>
 
 #include <elfric/laws/hertz.hpp>
+#include <elfric/models/oblique_impact.hpp>
 
 namespace elfric {
 
@@ -51,6 +52,10 @@ struct sphere_scene {
   std::vector<double> impact_incidences{0.25, 0.5, 1, 1.5, 2, 2.5, 3, 3.5, 4, 4.5, 5, 6, 8};
 
   [[nodiscard]] sphere_scene_report run() const;
+  /// The two spheres as the impact sees them: solid (I = 0.4 m R²), of this density and radius.
+  [[nodiscard]] impact_masses impact_bodies() const {
+    return impact_masses::equal_bodies(solid_sphere_mass(density, radius), 0.4);
+  }
 
  private:
   void add_impacts(const hertz_law& law, double kappa, sphere_scene_report& r) const;

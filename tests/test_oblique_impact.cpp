@@ -21,7 +21,7 @@ namespace {
 // A steel sphere, R = 10 mm, on a steel half-space (equal materials: the reduction's assumption).
 struct steel_sphere {
   contact_pair pair = contact_pair::equal(material(210e9, 0.3));
-  double radius = 0.01, mass = 7850 * 4.0 / 3.0 * std::numbers::pi * 1e-6;
+  double radius = 0.01, mass = solid_sphere_mass(7850, radius);
   hertz_law law{pair.effective_modulus(), radius};
   double kappa = pair.compliance_ratio(), friction = 0.3, speed = 0.1;
   impact_masses masses = impact_masses::body_on_base(mass, 0.4);
