@@ -67,6 +67,10 @@ TEST_CASE("oblique impact: sliding throughout gives psi_out = psi_in - 4 chi, fr
     CHECK_THAT(r.tangential_impulse, WithinRel(s.friction * r.normal_impulse, 1e-12));  // J_t = f J_n
     CHECK_THAT(r.normal_impulse, WithinRel(2 * s.masses.normal * s.speed, 1e-8));
   }
+  // Rigid Coulomb, for comparison: the same line, but only from 4χ on (rolling off below), odd in ψ_in.
+  CHECK(rigid_coulomb_psi_out(4 * chi - 0.5, chi) == 0.0);
+  CHECK_THAT(rigid_coulomb_psi_out(10.0, chi), WithinRel(10.0 - 4 * chi, 1e-15));
+  CHECK_THAT(rigid_coulomb_psi_out(-10.0, chi), WithinRel(-(10.0 - 4 * chi), 1e-15));
   // Just below the threshold the contact sticks before the end, so the friction impulse falls
   // short of f times the normal one.
   const double psi_below = 4 * chi - 1.05;
