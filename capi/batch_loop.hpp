@@ -1,8 +1,6 @@
 // SPDX-License-Identifier: MIT
 // The C batch step's inner loop: one engine type and one capacity, n strided contacts, no dispatch inside.
-//
-// This is the one function to switch to history/step_batch.hpp (issue 15) when it lands:
-// step_batch_loop receives the resolved engine and capacity and the strided arrays.
+// Displacement control runs history/step_batch.hpp's prefetching loop over the blocks' payloads.
 #pragma once
 #include <cmath>
 #include <cstddef>
@@ -11,6 +9,7 @@
 
 #include <fmt/format.h>
 
+#include <elfric/history/step_batch.hpp>
 #include <elfric/history/tangential_law.hpp>
 #include <elfric/laws/errors.hpp>
 
@@ -37,7 +36,7 @@ struct batch_arrays {
   std::size_t fx_stride;
 };
 
-inline const double& strided(const double* base, std::size_t stride, std::size_t i) noexcept {
+inline const double& element_at(const double* base, std::size_t stride, std::size_t i) noexcept {
   return *reinterpret_cast<const double*>(reinterpret_cast<const unsigned char*>(base) +
                                           i * (stride ? stride : sizeof(double)));
 }
@@ -56,28 +55,62 @@ inline const double& strided(const double* base, std::size_t stride, std::size_t
   }
 }
 
-/// One step of every contact; `stepped` counts the contacts done (all of them unless one throws).
-/// perf: the wrapper (header check, strides) is ~1 % of the batch; g++ keeps advance() and the
-/// dissipation moments out of line in this library of 14 laws × 5 capacities, where a host's
-/// single C++ loop inlines them: that, not the API, is most of the batch's ~1.25× (docs/c_api.md).
+/// The header of a payload's block: the 24 bytes before it.
+template <std::size_t N>
+void check_block_of(const fixed_state<N>& st, std::uint64_t tag) {
+  const state_header h = checked_header(reinterpret_cast<const unsigned char*>(&st) - sizeof(state_header), tag);
+  if (h.capacity != N) throw bad_state(fmt::format("state: capacity {}, but contact 0 has {}", h.capacity, N));
+}
+
+/// The engine as step_batch sees it: each step checks its block's header and the inputs first,
+/// and counts the contacts done, so a refusal names its contact and leaves the later ones unstepped.
 template <std::size_t N, class Engine>
-void step_batch_loop(const Engine& engine, elfric_control control, std::size_t n, const batch_arrays& a,
+struct checked_engine {
+  const Engine& engine;
+  std::uint64_t tag;
+  std::size_t& stepped;
+
+  step_result step(fixed_state<N>& st, double zeta, double xi) const {
+    check_block_of(st, tag);
+    require_step_inputs(zeta, xi);
+    const step_result r = engine.step(st, zeta, xi);
+    ++stepped;
+    return r;
+  }
+  [[nodiscard]] double normal_force(const fixed_state<N>& st) const noexcept { return engine.normal_force(st); }
+};
+
+/// One step of every contact; `stepped` counts the contacts done (all of them unless one throws).
+/// perf: g++ keeps advance() and the dissipation moments out of line in this library of 14 laws ×
+/// 5 capacities, where a host's single C++ loop inlines them (docs/c_api.md).
+template <std::size_t N, class Engine>
+void step_batch_loop(const Engine& engine, [[maybe_unused]] elfric_control control, std::size_t n, const batch_arrays& a,
                      std::uint64_t tag, std::size_t& stepped) {
   using Law = std::decay_t<decltype(engine.law())>;
+  if constexpr (Law::has_finite_approach) {
+    if (control != ELFRIC_FORCE) {
+      const auto stride = [](std::size_t s) { return static_cast<std::ptrdiff_t>(s ? s : sizeof(double)); };
+      double unwanted = 0;  // F_x not asked for: every contact writes this one double (stride 0)
+      const strided<double> fx = a.fx ? strided<double>(a.fx, stride(a.fx_stride)) : strided<double>(&unwanted, 0);
+      const strided<fixed_state<N>> states(&payload<N>(a.states), static_cast<std::ptrdiff_t>(a.state_stride));
+      try {
+        step_batch(checked_engine<N, Engine>{engine, tag, stepped}, n, states,
+                   strided<const double>(a.u, stride(a.u_stride)), strided<const double>(a.v, stride(a.v_stride)),
+                   batch_outputs{fx});
+      } catch (...) {
+        rethrow_at(stepped);
+      }
+      return;
+    }
+  }
   for (std::size_t i = 0; i < n; ++i) {
     void* block = a.states + i * a.state_stride;
-    const double u = strided(a.u, a.u_stride, i), v = strided(a.v, a.v_stride, i);
+    const double u = element_at(a.u, a.u_stride, i), v = element_at(a.v, a.v_stride, i);
     try {
-      const state_header h = checked_header(block, tag);
-      if (h.capacity != N) throw bad_state(fmt::format("state: capacity {}, but contact 0 has {}", h.capacity, N));
       fixed_state<N>& st = payload<N>(block);
-      if (control == ELFRIC_FORCE) {
-        engine.step_force(st, u, v);
-      } else if constexpr (Law::has_finite_approach) {
-        require_step_inputs(u, v);
-        engine.step(st, u, v);
-      }
-      if (a.fx) *const_cast<double*>(&strided(a.fx, a.fx_stride, i)) = st.tangential_force;
+      check_block_of(st, tag);
+      engine.step_force(st, u, v);
+      if (a.fx) *const_cast<double*>(&element_at(a.fx, a.fx_stride, i)) = st.tangential_force;
     } catch (...) {
       rethrow_at(i);
     }
