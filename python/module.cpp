@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
 // The Python module elfric._elfric (pybind11): laws, pairs, the tangential law, contacts, vectorised paths and batches.
+#include <algorithm>
 #include <chrono>
 #include <map>
 #include <memory>
@@ -18,6 +19,9 @@
 #include <elfric/models/law_registry.hpp>
 #include <elfric/models/material.hpp>
 #include <elfric/models/parse.hpp>
+#include <elfric/tables/loading_table.hpp>
+#include <elfric/tables/normal_table.hpp>
+#include <elfric/tables/unloading_table.hpp>
 
 #include "state_codec.hpp"
 
@@ -121,10 +125,12 @@ constexpr bool displacement_ok = std::decay_t<decltype(std::declval<Engine>().la
 
 /// Where a path's outputs go: one double per vertex and quantity.
 struct output_columns {
-  double *fz, *fx, *stick, *dissipation, *bands;
+  double *zeta, *xi, *fz, *fx, *stick, *dissipation, *bands;
   template <class Engine, class State>
   void record(std::size_t i, const Engine& e, const State& st) const noexcept {
     const slip_zone z = e.slip(st);
+    zeta[i] = st.lambda;
+    xi[i] = st.xi;
     fz[i] = e.normal_force(st);
     fx[i] = st.tangential_force;
     stick[i] = z.contact_radius > 0 ? z.stick_radius / z.contact_radius : 1.0;
@@ -135,15 +141,16 @@ struct output_columns {
 
 /// The path outputs of run() and run_force(), as ndarrays.
 struct path_outputs {
-  array fz, fx, stick, dissipation, bands;
-  explicit path_outputs(py::ssize_t n) : fz(n), fx(n), stick(n), dissipation(n), bands(n) {}
+  array zeta, xi, fz, fx, stick, dissipation, bands;
+  explicit path_outputs(py::ssize_t n) : zeta(n), xi(n), fz(n), fx(n), stick(n), dissipation(n), bands(n) {}
   output_columns columns() {
-    return {fz.mutable_data(), fx.mutable_data(), stick.mutable_data(), dissipation.mutable_data(),
-            bands.mutable_data()};
+    return {zeta.mutable_data(), xi.mutable_data(),        fz.mutable_data(),   fx.mutable_data(),
+            stick.mutable_data(), dissipation.mutable_data(), bands.mutable_data()};
   }
   py::dict as_dict() const {
     py::dict d;
-    d["Fz"] = fz, d["Fx"] = fx, d["stick"] = stick, d["dissipation"] = dissipation, d["bands"] = bands;
+    d["zeta"] = zeta, d["xi"] = xi, d["Fz"] = fz, d["Fx"] = fx, d["stick"] = stick, d["dissipation"] = dissipation,
+    d["bands"] = bands;
     return d;
   }
 };
@@ -227,14 +234,74 @@ py_contact contact_unpickle(std::shared_ptr<const py_engine> engine, const std::
   return c;
 }
 
+/// An ndarray of a table axis's nodes.
+array nodes_of(const axis& a) {
+  array out(static_cast<py::ssize_t>(a.size()));
+  std::copy(a.nodes().begin(), a.nodes().end(), out.mutable_data());
+  return out;
+}
+
+axis axis_of(const array& nodes, const char* name) {
+  if (nodes.ndim() != 1) throw std::invalid_argument(fmt::format("{} must be a 1-D array of nodes", name));
+  return axis(name, std::vector<double>(nodes.data(), nodes.data() + nodes.size()));
+}
+
+py::dict error_dict(const interpolation_error& e) {
+  py::dict d;
+  d["absolute"] = e.absolute, d["relative"] = e.relative, d["at_zeta"] = e.at_zeta, d["at_xi"] = e.at_xi;
+  return d;
+}
+
+/// A surface table as ndarrays: Fx and stick radius c with one row per zeta node.
+py::dict surface_dict(const surface_table& t) {
+  const std::vector<py::ssize_t> shape{static_cast<py::ssize_t>(t.zeta.size()), static_cast<py::ssize_t>(t.xi.size())};
+  array fx(shape), stick(shape);
+  std::copy(t.fx.begin(), t.fx.end(), fx.mutable_data());
+  std::copy(t.stick.begin(), t.stick.end(), stick.mutable_data());
+  py::dict d;
+  d["zeta"] = nodes_of(t.zeta), d["xi"] = nodes_of(t.xi), d["Fx"] = fx, d["c"] = stick;
+  d["Fx_error"] = error_dict(t.fx_error), d["c_error"] = error_dict(t.stick_error);
+  return d;
+}
+
+/// tables/loading_table.hpp (no turning points) or tables/unloading_table.hpp, refined to target_error.
+py::dict tangential_table(const py_engine& engine, const array& zeta, const array& xi,
+                          const std::vector<double>& turning, double target_error) {
+  const refinement_options refine{target_error};
+  return std::visit([&](const auto& e) -> py::dict {
+    if constexpr (displacement_ok<decltype(e)>) {
+      if (turning.empty()) return surface_dict(tabulate_loading(e, axis_of(zeta, "zeta"), axis_of(xi, "xi"), refine));
+      return surface_dict(tabulate_unloading(e, axis_of(zeta, "zeta"), axis_of(xi, "xi"), turning, refine));
+    } else {
+      no_displacement(engine);
+    }
+  }, engine.engine);
+}
+
+/// tables/normal_table.hpp: F_z, a and dF_z/dzeta at the nodes, with their interpolation errors.
+py::dict normal_table_dict(const py_law& law, const array& zeta) {
+  const normal_table t = std::visit([&](const auto& l) { return tabulate_normal(l, axis_of(zeta, "zeta")); }, law.law);
+  const auto column = [](const std::vector<double>& v) {
+    array out(static_cast<py::ssize_t>(v.size()));
+    std::copy(v.begin(), v.end(), out.mutable_data());
+    return out;
+  };
+  py::dict d;
+  d["zeta"] = nodes_of(t.zeta), d["Fz"] = column(t.force), d["a"] = column(t.contact_radius),
+  d["stiffness"] = column(t.stiffness);
+  d["Fz_error"] = error_dict(t.force_error), d["a_error"] = error_dict(t.radius_error),
+  d["stiffness_error"] = error_dict(t.stiffness_error);
+  return d;
+}
+
 /// Seconds for the C++ loop a C++ user writes for run(): the same steps and outputs into
 /// std::vectors, no Python objects (the baseline of bench/python_overhead.py).
 double cpp_loop_seconds(const py_engine& engine, const array& zeta, const array& xi) {
   require_same_length(zeta, xi, "zeta", "xi");
   const auto n = static_cast<std::size_t>(zeta.size());
   const auto start = std::chrono::steady_clock::now();
-  std::vector<double> fz(n), fx(n), stick(n), dissipation(n), bands(n);
-  const output_columns out{fz.data(), fx.data(), stick.data(), dissipation.data(), bands.data()};
+  std::vector<double> zeta_out(n), xi_out(n), fz(n), fx(n), stick(n), dissipation(n), bands(n);
+  const output_columns out{zeta_out.data(), xi_out.data(), fz.data(), fx.data(), stick.data(), dissipation.data(), bands.data()};
   std::visit([&](const auto& e) {
     if constexpr (displacement_ok<decltype(e)>) {
       std::visit([&](auto st) {
@@ -300,6 +367,9 @@ PYBIND11_MODULE(_elfric, m) {
       .def("pressure", [](const py_law& l, const py::object& x, double zeta) {
              return per_point(x, [&](double r) { return std::visit([&](const auto& a) { return a.pressure(r, zeta); }, l.law); });
            }, py::arg("x"), py::arg("zeta"), "p(x; lambda) at x (float or ndarray; r for 3D laws)")
+      .def("table", &normal_table_dict, py::arg("zeta"),
+           "A normal lookup table at the nodes zeta (strictly increasing): dict of ndarrays zeta, Fz, a,\n"
+           "stiffness, and the linear-interpolation error of each column measured against the law.")
       .def("force_difference", [](const py_law& l, double z1, double z0) {
              return std::visit([&](const auto& a) { return force_difference(a, z1, z0); }, l.law);
            }, py::arg("zeta1"), py::arg("zeta0"), "F(zeta1) - F(zeta0) without cancellation")
@@ -351,11 +421,20 @@ PYBIND11_MODULE(_elfric, m) {
              return run_path(c, zeta, xi, false);
            }, py::arg("zeta"), py::arg("xi"),
            "Displacement control along the vertices (zeta[i], xi[i]) from a virgin contact, looping in C++.\n"
-           "Returns a dict of ndarrays per vertex: Fz, Fx, stick (c/a), dissipation, bands.")
+           "Returns a dict of ndarrays per vertex: zeta, xi, Fz, Fx, stick (c/a), dissipation, bands.")
       .def("run_force", [](const std::shared_ptr<py_engine>& e, const array& fz, const array& fx) {
              py_contact c{e, virgin_state(e->capacity)};
              return run_path(c, fz, fx, true);
-           }, py::arg("Fz"), py::arg("Fx"), "Force control along (Fz[i], Fx[i]); ModelError at or beyond sliding.")
+           }, py::arg("Fz"), py::arg("Fx"),
+           "Force control along (Fz[i], Fx[i]); ModelError at or beyond sliding. The same dict as run(),\n"
+           "zeta and xi being the displacements each vertex reached (replayed by run(), they give the same Fx).")
+      .def("table", &tangential_table, py::arg("zeta"), py::arg("xi"), py::arg("turning") = std::vector<double>{},
+           py::arg("target_error") = 0.0,
+           "A lookup table of Fx(zeta, xi) and the stick radius c (elfric table): monotone tangential loading\n"
+           "from the stuck state at each zeta, or, with turning points xi_1, xi_2, ..., the branch after them.\n"
+           "zeta, xi: strictly increasing nodes; target_error > 0 refines the grid until bilinear\n"
+           "interpolation is within it (relative to f Fz(zeta_max)). Returns a dict: zeta, xi, Fx and c\n"
+           "(2-D, one row per zeta), Fx_error and c_error (measured against the exact engine).")
       .def("batch", [](const std::shared_ptr<py_engine>& e, std::size_t n) {
              return py_batch{e, std::vector<py_contact>(n, py_contact{e, virgin_state(e->capacity)})};
            }, py::arg("n"), "n virgin contacts stepped together from arrays.")

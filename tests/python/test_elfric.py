@@ -215,3 +215,39 @@ def test_bad_input():
         tl.run_force(np.ones(2), np.array([0.0, 0.4]))
     with pytest.raises(ValueError, match="no finite approach"):
         elfric.TangentialLaw(elfric.Cylinder(R=1, pair=STEEL), 0.3).contact().step(1e-3, 0)
+
+
+def test_force_path_replays():
+    """run_force reports the zeta, xi each vertex reached; run() along them gives the same Fx (1e-12 f Fz)."""
+    out, law, fz, path = scene_fretting(None)
+    replay = elfric.TangentialLaw(law, 0.3).run(out["zeta"], out["xi"])
+    assert np.all(out["zeta"] == law.approach(fz))
+    assert np.max(np.abs(replay["Fx"] - np.array(path))) <= 1e-12 * 0.3 * fz
+    assert np.max(np.abs(replay["Fx"] - out["Fx"])) <= 1e-12 * 0.3 * fz
+
+
+def test_tables_as_arrays():
+    """Law.table and TangentialLaw.table: ndarrays at the nodes equal to the law and to stepping a contact."""
+    law = elfric.Hertz(R=0.005, pair=STEEL)
+    zeta = np.linspace(1e-6, 5e-6, 5)
+    normal = law.table(zeta)
+    assert np.all(normal["zeta"] == zeta) and np.all(normal["Fz"] == law.force(zeta))
+    assert normal["Fz_error"]["relative"] > 0
+    tl = elfric.TangentialLaw(law, 0.3)
+    xi = np.linspace(-4e-7, 4e-7, 9)
+    for turning in ([], [4e-7]):
+        t = tl.table(zeta, xi, turning=turning)
+        assert t["Fx"].shape == (5, 9) and t["c"].shape == (5, 9)
+        for i, z in enumerate(zeta):
+            for j, x in enumerate(xi):
+                c = tl.contact().step(z, 0.0)  # normal to zeta, then xi through the turning points to x
+                for tp in turning:
+                    c.step(z, tp)
+                c.step(z, x)
+                assert rel(t["Fx"][i, j], c.Fx) <= 1e-12 or abs(t["Fx"][i, j] - c.Fx) <= 1e-12 * 0.3 * c.Fz
+    refined = tl.table(zeta, xi, target_error=1e-3)
+    assert refined["Fx_error"]["relative"] <= 1e-3 and refined["Fx"].shape[1] >= 9
+    with pytest.raises(ValueError, match="zeta: node"):
+        tl.table(np.array([2e-6, 1e-6]), xi)
+    with pytest.raises(ValueError, match="no finite approach"):
+        elfric.TangentialLaw(elfric.Cylinder(R=1, pair=STEEL), 0.3).table(zeta, xi)
