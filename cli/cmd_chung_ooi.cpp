@@ -174,10 +174,10 @@ void add_chung_ooi_command(CLI::App& root, command& selected) {
       "solved exactly for e), the history engine for friction (Coulomb limit f times the elastic\n"
       "normal force), spin and two-body impulses. One CSV block per test ('#' title line, header,\n"
       "rows). SI units, as the benchmark states its inputs (docs/chung_ooi.md).");
-  sub->add_option("--test", o->test, "1..8 (default: all eight)")->check(CLI::Range(0, 8));
+  sub->add_option("--test", o->test, "1..8 (default: all eight)")->transform(whole_number())->check(CLI::Range(1, 8));
   sub->add_option("--material", o->material, "only this material of the test (names as in the CSV)");
-  sub->add_option("--steps", o->steps, "time steps per undamped contact duration")->capture_default_str();
-  sub->add_option("--points", o->points, "only this many parameter values per material, evenly picked (0: all)")
+  sub->add_option("--steps", o->steps, "time steps per undamped contact duration")->transform(whole_number())->capture_default_str();
+  sub->add_option("--points", o->points, "only this many parameter values per material, evenly picked (0: all)")->transform(whole_number())
       ->capture_default_str();
   sub->add_option("--tension", o->tension,
                   "allow: the damped normal force may pull near separation (Tsuji's model); clip: max(0, F)")

@@ -100,18 +100,18 @@ void add_plan_command(CLI::App& root, command& selected) {
                   "merges), merge-1e-k (largest delta), exact. The scene: --path (zeta,xi) or --impacts.\n") +
           units_note);
   add_law_options(*sub, o->law);
-  sub->add_option("--friction", o->friction, "Coulomb coefficient f > 0")->required();
-  sub->add_option("--kappa", o->kappa, "compliance ratio kappa (default: E*/(4G*) of the bodies)");
-  sub->add_option("--tolerance", o->tolerance, "epsilon: the allowed error as a fraction of f*Fz")->required();
+  sub->add_option("--friction", o->friction, "Coulomb coefficient f > 0")->transform(decimal_number())->required();
+  sub->add_option("--kappa", o->kappa, "compliance ratio kappa (default: E*/(4G*) of the bodies)")->transform(decimal_number());
+  sub->add_option("--tolerance", o->tolerance, "epsilon: the allowed error as a fraction of f*Fz")->transform(decimal_number())->required();
   sub->add_option("--outputs", o->outputs, "fx, or fx,dissipation (only models that track dissipation qualify)")
       ->capture_default_str();
   sub->add_option("--path", o->path, "CSV with a header and columns zeta,xi; '#' comments; '-' = stdin");
   sub->add_option("--impacts", o->impacts, "incidences psi1,psi2,...: oblique impacts at v_t = psi f kappa v_n");
-  sub->add_option("--mass", o->mass, "with --impacts: mass m of the (each) body");
-  sub->add_option("--gyration", o->gyration, "with --impacts: I/(m rho^2)")->capture_default_str();
+  sub->add_option("--mass", o->mass, "with --impacts: mass m of the (each) body")->transform(decimal_number());
+  sub->add_option("--gyration", o->gyration, "with --impacts: I/(m rho^2)")->transform(decimal_number())->capture_default_str();
   sub->add_option("--bodies", o->bodies, "with --impacts: base or equal")->capture_default_str();
-  sub->add_option("--vn", o->normal_velocity, "with --impacts: normal approach speed v_n > 0");
-  sub->add_option("--steps", o->steps, "with --impacts: time steps per frictionless contact duration")
+  sub->add_option("--vn", o->normal_velocity, "with --impacts: normal approach speed v_n > 0")->transform(decimal_number());
+  sub->add_option("--steps", o->steps, "with --impacts: time steps per frictionless contact duration")->transform(whole_number())
       ->capture_default_str();
   sub->footer(law_list_help());
   sub->callback([o, &selected] { selected = [o] { return run_guarded([&] { return run_plan(*o); }); }; });

@@ -5,43 +5,34 @@
 #include <cmath>
 #include <vector>
 
+#include <elfric/history/spring_cells.hpp>
 #include <elfric/laws/errors.hpp>
 #include <elfric/laws/normal_law.hpp>
 
 namespace elfric {
 
-/// Springs at the midpoints h_i of N equal cells of [0, λ_max], spring i carrying the
-/// normal stiffness F'(e_{i+1}) − F'(e_i) of its cell (the first includes F'(0+)), tangential
-/// stiffness that over κ. It knows nothing of bands: each spring is moved and clipped on
+/// The springs of spring_cells, each with tangential stiffness k_i/κ. It knows nothing of bands: each spring is moved and clipped on
 /// its own, exactly along each straight segment, so it converges to the exact engine as N grows.
 class spring_bed {
  public:
   template <NormalLaw L>
   spring_bed(const L& law, double friction, double kappa, double max_level, std::size_t springs)
-      : f_(friction), kappa_(kappa) {
-    detail::require_positive("spring bed", "max level", max_level);
-    const double cell = max_level / static_cast<double>(springs);
-    double k_prev = 0;
-    for (std::size_t i = 0; i < springs; ++i) {
-      const double k_next = law.stiffness(cell * static_cast<double>(i + 1));
-      level_.push_back(cell * (static_cast<double>(i) + 0.5));
-      mass_.push_back(k_next - k_prev);
-      k_prev = k_next;
-    }
-    u_.assign(springs, 0.0);
-  }
+      : f_(detail::require_nonnegative("spring bed", "friction coefficient f", friction)),
+        kappa_(detail::require_positive("spring bed", "kappa", kappa)),
+        cells_("spring bed", law, max_level, springs),
+        u_(springs, 0.0) {}
 
   /// The straight segment to (ζ1, ξ1).
   void step(double zeta1, double xi1) {
     const double z0 = zeta_, dz = zeta1 - z0, dxi = xi1 - xi_;
-    for (std::size_t i = 0; i < level_.size(); ++i) {
-      const double h = level_[i];
+    for (std::size_t i = 0; i < cells_.size(); ++i) {
+      const double h = cells_.level[i];
       const bool was_in = z0 > h, is_in = zeta1 > h;
       if (!was_in && !is_in) continue;
       const double t_in = was_in ? 0.0 : (h - z0) / dz;
       const double t_out = is_in ? 1.0 : (z0 - h) / -dz;
       const double u0 = was_in ? u_[i] : 0.0;
-      dissipation_ += mass_[i] * spring_work(h, u0, t_in, t_out, z0, dz, dxi);
+      dissipation_ += cells_.stiffness[i] * spring_work(h, u0, t_in, t_out, z0, dz, dxi);
       if (!is_in) {
         u_[i] = 0;
         continue;
@@ -55,22 +46,18 @@ class spring_bed {
 
   [[nodiscard]] double tangential_force() const {
     double fx = 0;
-    for (std::size_t i = 0; i < level_.size(); ++i)
-      if (zeta_ > level_[i]) fx += mass_[i] * u_[i];
+    for (std::size_t i = 0; i < cells_.size(); ++i)
+      if (zeta_ > cells_.level[i]) fx += cells_.stiffness[i] * u_[i];
     return fx / kappa_;
   }
-  [[nodiscard]] double normal_force() const {
-    double fz = 0;
-    for (std::size_t i = 0; i < level_.size(); ++i) fz += mass_[i] * std::max(zeta_ - level_[i], 0.0);
-    return fz;
-  }
+  [[nodiscard]] double normal_force() const { return cells_.normal_force(zeta_); }
   [[nodiscard]] double stored_energy() const {
     double e = 0;
-    for (std::size_t i = 0; i < level_.size(); ++i) e += mass_[i] * u_[i] * u_[i];
+    for (std::size_t i = 0; i < cells_.size(); ++i) e += cells_.stiffness[i] * u_[i] * u_[i];
     return e / (2 * kappa_);
   }
   [[nodiscard]] double dissipation() const { return dissipation_; }
-  [[nodiscard]] std::size_t bytes() const { return level_.size() * 3 * sizeof(double); }
+  [[nodiscard]] std::size_t bytes() const { return cells_.size() * 3 * sizeof(double); }
 
  private:
   /// Friction work of one spring (per unit stiffness) while it rides a bound during the segment.
@@ -89,8 +76,9 @@ class spring_bed {
   }
 
   double f_, kappa_;
+  spring_cells cells_;
   double zeta_ = 0, xi_ = 0, dissipation_ = 0;
-  std::vector<double> level_, mass_, u_;
+  std::vector<double> u_;
 };
 
 }  // namespace elfric

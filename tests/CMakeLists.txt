@@ -50,8 +50,8 @@ endif()
 add_test(NAME consumer.find_package
          COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DBUILD_DIR=${PROJECT_BINARY_DIR}
                  -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer -DBUILD_TYPE=$<CONFIG>
-                 -DCXX_COMPILER=${CMAKE_CXX_COMPILER} "-DSANITIZE_FLAGS=${consumer_flags}"
-                 -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer_test.cmake)
+                 -DEXAMPLE=consumer -DPROGRAM=consumer -DLANG=CXX -DCOMPILER=${CMAKE_CXX_COMPILER}
+                 "-DSANITIZE_FLAGS=${consumer_flags}" -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer_test.cmake)
 set_tests_properties(consumer.find_package PROPERTIES TIMEOUT 300)
 
 # elfric history against an independent exact reference (Python, spring-level, no bands) and bad path files.

@@ -23,14 +23,11 @@ add_test(NAME capi.example_c
 file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/example_c)
 
 # examples/c as a separate project against an install of this build tree (find_package(elfric), elfric::c).
-if(ELFRIC_SANITIZE)
-  set(c_consumer_flags "-fsanitize=address,undefined")
-endif()
 add_test(NAME capi.c_consumer
          COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DBUILD_DIR=${PROJECT_BINARY_DIR}
                  -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/c_consumer -DBUILD_TYPE=$<CONFIG>
-                 -DC_COMPILER=${CMAKE_C_COMPILER} "-DSANITIZE_FLAGS=${c_consumer_flags}"
-                 -P ${CMAKE_CURRENT_SOURCE_DIR}/c_consumer_test.cmake)
+                 -DEXAMPLE=c -DPROGRAM=mindlin -DLANG=C -DCOMPILER=${CMAKE_C_COMPILER}
+                 "-DSANITIZE_FLAGS=${consumer_flags}" -P ${PROJECT_SOURCE_DIR}/tests/consumer_test.cmake)
 set_tests_properties(capi.c_consumer PROPERTIES TIMEOUT 300)
 
 # examples/fortran through iso_c_binding (gfortran); linked by gfortran, with the sanitizer flags of the build.

@@ -67,6 +67,11 @@ refused "--friction" -- history "${H[@]}" --friction 1e-320 --path p1.csv
 refused "--friction" -- history "${H[@]}" --friction '' --path p1.csv
 refused "--friction" -- history "${H[@]}" --friction 0x10 --path p1.csv
 refused "--steps" -- impact "${H[@]}" --mass 0.03 --friction 0.3 --vn 0.1 --psi 1 --steps 2e3
+refused "--tolerance" -- plan "${H[@]}" --friction 0.3 --tolerance 0x1 --path p1.csv
+refused "--friction" -- plan "${H[@]}" --friction '' --tolerance 0.01 --path p1.csv
+refused "--steps" -- chung-ooi --test 1 --steps -1
+refused "--points" -- chung-ooi --test 1 --points 2.5
+refused "--test" -- chung-ooi --test 0
 # 7. overflowing outputs are errors naming the input
 refused "--zeta = 1e+200" -- normal "${H[@]}" --zeta 1e200
 refused "normal velocity = 1e+300" -- impact "${H[@]}" --mass 0.03 --friction 0.3 --vn 1e300 --psi 1

@@ -22,6 +22,25 @@ for case in "0.5 stuck" "2 gross-slip"; do
           if (bad) { print bad; exit 1 } }'
 done
 tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
+# --plot draws rigid Coulomb as a function over the plotted range, with its kink at psi_in = 4 chi,
+# not only at the given incidences (issue 12, item 11): two incidences, a curve of hundreds of points.
+if command -v gnuplot >/dev/null; then
+  chi=$("$elfric" "${args[@]}" --psi 1,6 --plot "$tmp/impact.svg" | awk -F, 'NR == 2 { print $6 }')
+  python3 - "$tmp/impact.svg" "$chi" <<'PY'
+import re, sys
+svg, chi = open(sys.argv[1]).read(), float(sys.argv[2])
+after = svg[svg.index("<title>rigid Coulomb</title>"):]
+d = re.search(r"<path[^>]* d='([^']*)'", after).group(1)        # the curve's own path: legend sample, then curve
+subpaths = [re.findall(r"([-\d.]+),([-\d.]+)", sub) for sub in d.split("M")]
+pts = [(float(x), float(y)) for x, y in max(subpaths, key=len)]
+assert len(pts) >= 400, f"rigid Coulomb drawn through {len(pts)} points"
+x0, x1 = pts[0][0], pts[-1][0]
+flat = [p for p in pts if abs(p[1] - pts[0][1]) < 0.02]   # psi_out = 0 below the kink
+kink = 0 + 6 * (flat[-1][0] - x0) / (x1 - x0)            # the plotted range is [0, 6]
+assert abs(kink - 4 * chi) < 0.02, f"kink at psi_in = {kink}, 4 chi = {4 * chi}"
+print(f"rigid Coulomb: {len(pts)} points, kink at psi_in = {kink:.4f} (4 chi = {4 * chi:.4f})")
+PY
+fi
 scene=$(cd "$tmp" && "$elfric" 2> "$tmp/scene.err")
 echo "$scene" | grep -q "^# oblique impact of the two spheres"
 grep -q "impact.svg" "$tmp/scene.err"  # the message about files written: stderr (stdout: data only)
