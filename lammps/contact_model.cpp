@@ -11,6 +11,7 @@
 #include <elfric/history/tangential_law.hpp>
 #include <elfric/laws/hertz.hpp>
 #include <elfric/models/material.hpp>
+#include <elfric/models/restitution.hpp>
 
 namespace elfric::lammps {
 namespace {
@@ -64,6 +65,25 @@ contact_material make_material(double young_modulus, double poisson_ratio, doubl
   } catch (const std::exception& e) {  // elfric's invalid_parameter: one type for the pair style
     throw std::invalid_argument(e.what());
   }
+}
+
+void set_restitution(contact_material& m, double restitution, bool clip_tension) {
+  try {
+    const tsuji_damping d = tsuji_damping_for(restitution, clip_tension);
+    m.restitution = restitution, m.damping_alpha = d.alpha, m.clip_tension = clip_tension;
+  } catch (const std::invalid_argument&) {
+    throw;
+  } catch (const std::exception& e) {  // model_error: no α found
+    throw std::invalid_argument(fmt::format("restitution = {}: {}", restitution, e.what()));
+  }
+}
+
+double normal_force(const contact_material& m, double relative_radius, double zeta, double elastic,
+                    double normal_mass, double approach_rate) noexcept {
+  if (m.damping_alpha == 0 && !m.clip_tension) return elastic;
+  const tsuji_damping d{m.damping_alpha, m.clip_tension};
+  const double stiffness = hertz_law(m.effective_modulus, relative_radius).force(1.0);  // K of K ζ^{3/2}
+  return tsuji_normal_force(d, elastic, tsuji_viscosity(d, normal_mass, stiffness, zeta) * approach_rate);
 }
 
 std::size_t state_doubles(int capacity) {

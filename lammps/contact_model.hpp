@@ -18,12 +18,27 @@ struct contact_material {
   double kappa;              ///< compliance ratio κ (default (2 − ν)/(2(1 − ν)) of the bodies)
   int capacity;              ///< bands kept per contact: 4, 8, 16, 32 or 64
   bool track_dissipation;    ///< the engine's exact friction work per step (about 2x the cost of a step)
+  double restitution = 1;    ///< the prescribed normal restitution e (1: elastic, no damping)
+  double damping_alpha = 0;  ///< Tsuji's α for e, from elfric's exact e(α) (models/restitution.hpp)
+  bool clip_tension = false;  ///< the total normal force is max(0, F_e + F_d)
 };
 
 /// Equal bodies (E, ν): E* and κ from elfric's material model; κ overridden when kappa > 0.
 /// Throws std::invalid_argument with a sentence naming the bad parameter and its value.
 contact_material make_material(double young_modulus, double poisson_ratio, double friction, double kappa,
                                int capacity, bool track_dissipation);
+
+/// Adds Tsuji's normal damping for the restitution e of a binary Hertz impact (α solved from
+/// elfric's exact e(α); e = 1: none) and, with clip_tension, the no-pull variant of that e(α).
+/// Throws std::invalid_argument with a sentence naming e and its value.
+void set_restitution(contact_material& m, double restitution, bool clip_tension);
+
+/// The total normal force on a contact of approach ζ whose elastic (Hertz) force is `elastic`:
+/// F_e + α√(M_n K)ζ^{1/4}ζ̇ (Tsuji, Tanaka & Ishida 1992, Powder Technol. 71:239), K = (4/3)E*√R,
+/// M_n the normal mass, ζ̇ the approach rate; clipped at 0 with clip_tension. The Coulomb limit
+/// of the tangential law stays f·F_e (docs/chung_ooi.md: why the damping does not enter it).
+double normal_force(const contact_material& m, double relative_radius, double zeta, double elastic,
+                    double normal_mass, double approach_rate) noexcept;
 
 /// Doubles a contact's state occupies in the host's per-contact storage (sizeof rounded up).
 std::size_t state_doubles(int capacity);

@@ -5,7 +5,9 @@
 //   n = (x_i − x_j)/r, t = ẑ × n, ζ = r_i + r_j − r, R = r_i r_j/(r_i + r_j);
 //   ξ advances by dt times the tangential velocity of i's contact point relative to j's,
 //   v_t = (v_i − v_j)·t − (r_i ω_i + r_j ω_j), with the half-step velocities of velocity Verlet;
-//   force on i: F_z n − F_x t, on j the opposite; torque r_i F_x ẑ on i and r_j F_x ẑ on j.
+//   force on i: F_n n − F_x t, on j the opposite; torque r_i F_x ẑ on i and r_j F_x ẑ on j;
+//   F_n = F_z + Tsuji's damping (restitution e < 1: contact_model's normal_force, the approach
+//   rate −(v_i − v_j)·n at the half step, the normal mass m_i m_j/(m_i + m_j) of two free bodies).
 // The lever arm is the radius in both the velocity and the torque, so the friction force does
 // exactly the work the engine dissipates (the reduced model's contact point, as elfric's scenes).
 // ξ is a scalar along t: when the pair turns, t turns with it and nothing needs projecting; under
@@ -103,10 +105,33 @@ void PairElfric::settings(int narg, char** arg) {
   }
 }
 
-// pair_coeff I J hertz E nu friction f [kappa k]
+// The optional keywords after 'friction f': [kappa k] [restitution e] [tension allow|clip].
+PairElfric::coeff_options PairElfric::coeff_keywords(int narg, char** arg) {
+  coeff_options o;
+  for (int iarg = 7; iarg < narg; iarg += 2) {
+    const std::string key = arg[iarg];
+    if ((key != "kappa" && key != "restitution" && key != "tension") || iarg + 1 >= narg)
+      error->all(FLERR, "pair_coeff for elfric: unknown or incomplete keyword '{}' (expected 'kappa k', 'restitution e' or 'tension allow|clip')",
+                 arg[iarg]);
+    const std::string value = arg[iarg + 1];
+    if (key == "tension") {
+      if (value != "allow" && value != "clip")
+        error->all(FLERR, "pair_coeff for elfric: tension = '{}' must be allow or clip", value);
+      o.clip_tension = value == "clip";
+    } else if (key == "restitution") {
+      o.restitution = utils::numeric(FLERR, arg[iarg + 1], false, lmp);  // checked by set_restitution
+    } else {
+      o.kappa = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (!(o.kappa > 0)) error->all(FLERR, "pair_coeff for elfric: kappa = {} must be > 0", o.kappa);
+    }
+  }
+  return o;
+}
+
+// pair_coeff I J hertz E nu friction f [kappa k] [restitution e] [tension allow|clip]
 void PairElfric::coeff(int narg, char** arg) {
   if (narg < 7 || strcmp(arg[2], "hertz") != 0 || strcmp(arg[5], "friction") != 0)
-    error->all(FLERR, "pair_coeff for elfric: expected 'I J hertz E nu friction f [kappa k]'");
+    error->all(FLERR, "pair_coeff for elfric: expected 'I J hertz E nu friction f [kappa k] [restitution e] [tension allow|clip]'");
   if (!allocated) allocate();
   int ilo, ihi, jlo, jhi;
   utils::bounds(FLERR, arg[0], 1, atom->ntypes, ilo, ihi, error);
@@ -114,16 +139,11 @@ void PairElfric::coeff(int narg, char** arg) {
   const double young = utils::numeric(FLERR, arg[3], false, lmp);
   const double poisson = utils::numeric(FLERR, arg[4], false, lmp);
   const double friction = utils::numeric(FLERR, arg[6], false, lmp);
-  double kappa = 0;  // 0: from the materials
-  for (int iarg = 7; iarg < narg; iarg += 2) {
-    if (strcmp(arg[iarg], "kappa") != 0 || iarg + 1 >= narg)
-      error->all(FLERR, "pair_coeff for elfric: unknown keyword '{}' (expected 'kappa k')", arg[iarg]);
-    kappa = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
-    if (!(kappa > 0)) error->all(FLERR, "pair_coeff for elfric: kappa = {} must be > 0", kappa);
-  }
+  const coeff_options o = coeff_keywords(narg, arg);
   el::contact_material m{};
   try {
-    m = el::make_material(young, poisson, friction, kappa, capacity_, dissipation_);
+    m = el::make_material(young, poisson, friction, o.kappa, capacity_, dissipation_);
+    el::set_restitution(m, o.restitution, o.clip_tension);
   } catch (const std::invalid_argument& e) {
     error->all(FLERR, "pair_coeff for elfric: {}", e.what());
   }
@@ -187,6 +207,7 @@ void PairElfric::compute(int eflag, int vflag) {
   double** omega = atom->omega;
   double** torque = atom->torque;
   const double* radius = atom->radius;
+  const double* rmass = atom->rmass;
   const int* type = atom->type;
   const int nlocal = atom->nlocal;
   const bool newton = force->newton_pair;
@@ -216,8 +237,13 @@ void PairElfric::compute(int eflag, int vflag) {
       if (!advance) target = static_cast<double*>(std::memcpy(scratch_.data(), state, sizeof(double) * scratch_.size()));
       const double reff = radius[i] * radius[j] / radsum;
       const auto force_on = el::step_contact(m, reff, target, radsum - r, advance ? vt * dt_ : 0.0);
-      const double fx = force_on.normal * nx - force_on.tangential * tx;
-      const double fy = force_on.normal * ny - force_on.tangential * ty;
+      // Tsuji's damping with the approach rate at the half-step velocities (those LAMMPS's
+      // granular styles use too); the normal mass of the two free bodies.
+      const double approach = -((v[i][0] - v[j][0]) * nx + (v[i][1] - v[j][1]) * ny);
+      const double fn = el::normal_force(m, reff, radsum - r, force_on.normal,
+                                         rmass[i] * rmass[j] / (rmass[i] + rmass[j]), approach);
+      const double fx = fn * nx - force_on.tangential * tx;
+      const double fy = fn * ny - force_on.tangential * ty;
       f[i][0] += fx;
       f[i][1] += fy;
       torque[i][2] += radius[i] * force_on.tangential;

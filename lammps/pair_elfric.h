@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// pair_style elfric: granular contact of equal elastic discs, Hertz normal force and elfric's exact tangential memory (2D).
+// pair_style elfric: granular contact of equal discs, Hertz normal force (optionally Tsuji-damped for a restitution e) and elfric's exact tangential memory (2D).
 #pragma once
 #include <vector>
 
@@ -34,6 +34,12 @@ class PairElfric : public Pair {
   double radii2cut(double r1, double r2) override;
 
  private:
+  struct coeff_options {
+    double kappa = 0;        // 0: from the materials
+    double restitution = 1;  // 1: no damping
+    bool clip_tension = false;
+  };
+  coeff_options coeff_keywords(int narg, char** arg);
   void allocate();
   const double* history_of(int i, int j) const;
 

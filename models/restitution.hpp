@@ -57,6 +57,18 @@ inline double tsuji_restitution_of(double alpha, bool clip_tension) {
 
 }  // namespace detail
 
+/// The viscosity c(ζ) = α√(M K) ζ^{1/4} of Tsuji's damping force F_d = c ζ̇ (ζ̇ > 0 approaching), for
+/// the Hertz stiffness K of F_e = K ζ^{3/2} and the normal mass M; 0 out of contact (ζ <= 0).
+inline double tsuji_viscosity(const tsuji_damping& d, double normal_mass, double stiffness, double zeta) noexcept {
+  return zeta > 0 ? d.alpha * std::sqrt(normal_mass * stiffness) * std::sqrt(std::sqrt(zeta)) : 0.0;
+}
+
+/// The total normal force F_e + F_d, or max(0, F_e + F_d) with clip_tension (no viscous pull).
+inline double tsuji_normal_force(const tsuji_damping& d, double elastic, double viscous) noexcept {
+  const double total = elastic + viscous;
+  return d.clip_tension && total < 0 ? 0.0 : total;
+}
+
 /// The restitution e of a Hertz impact with Tsuji damping α >= 0 (exact to ~1e-12: the ODE's tolerance).
 inline double tsuji_restitution(const tsuji_damping& d) {
   detail::require_nonnegative("tsuji damping", "alpha", d.alpha);

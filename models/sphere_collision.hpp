@@ -84,7 +84,6 @@ inline collision_result collide(const hertz_law& law, double friction, double ka
 
   const double mn = bodies.normal_mass(), mt = bodies.tangential_mass();
   const double stiffness = law.force(1.0);  // K of F_e = K ζ^{3/2}
-  const double viscous = damping.alpha * std::sqrt(mn * stiffness);
   // the undamped duration ≈ 2.943 ζ₀/V (Johnson 1985 eq. 11.24) sets the step only
   const double zeta0 = std::pow(15 * mn * vn0 * vn0 / (16 * stiffness * 0.75), 0.4);
   const double dt = 2.943 * zeta0 / vn0 / options.steps;
@@ -101,7 +100,7 @@ inline collision_result collide(const hertz_law& law, double friction, double ka
     zeta += dt * (vz + 0.5 * dt * az);
     xi += dt * (vx + 0.5 * dt * ax);
     const double fe = law.force(zeta);
-    const double c = zeta > 0 ? viscous * std::sqrt(std::sqrt(zeta)) : 0.0;
+    const double c = tsuji_viscosity(damping, mn, stiffness, zeta);
     // v1 = vz + dt/2 (az − (fe + c v1)/M): linear in v1
     double v1 = (vz + 0.5 * dt * (az - fe / mn)) / (1 + 0.5 * dt * c / mn);
     double fn = fe + c * v1;

@@ -1,5 +1,6 @@
 # SPDX-License-Identifier: MIT
-# elfric-lammps (issue 14): the oblique impact against elfric's scene, 2 MPI ranks against 1
+# elfric-lammps (issue 14): the oblique impact against elfric's scene, Chung & Ooi's two-sphere tests
+# against `elfric chung-ooi` (issue 16), 2 MPI ranks against 1
 # (with its negative control), write_restart/read_restart, the refusals: Release build only
 # (elfric-lammps is not built with sanitizers). The elfric side (contact_model) in every build.
 add_executable(elfric_lammps_contact_tests test_contact_model.cpp)
@@ -16,6 +17,12 @@ set(check ${CMAKE_CURRENT_SOURCE_DIR}/impact_check.py)
 if(Python3_FOUND AND TARGET elfric_cli)
   add_test(NAME lammps.impact_scene
            COMMAND ${Python3_EXECUTABLE} ${check} scene $<TARGET_FILE:elfric_cli> $<TARGET_FILE:elfric_lammps> ${impact_input})
+endif()
+if(Python3_FOUND AND TARGET elfric_cli)
+  # Chung & Ooi (2011) tests 1, 7, 8 (two spheres, Tsuji damping, spin) against `elfric chung-ooi`
+  add_test(NAME lammps.chung_ooi
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/chung_ooi_check.py $<TARGET_FILE:elfric_cli>
+                   $<TARGET_FILE:elfric_lammps> ${PROJECT_SOURCE_DIR}/lammps/examples/chung_ooi.in)
 endif()
 if(Python3_FOUND)
   add_test(NAME lammps.restart COMMAND ${Python3_EXECUTABLE} ${check} restart $<TARGET_FILE:elfric_lammps> ${impact_input})

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: MIT
 # elfric-lammps refuses what it cannot do exactly, each with a message that says why:
-# 3D input (no two-component memory yet), a missing 'comm_modify vel yes', a bad capacity.
+# 3D input (no two-component memory yet), a missing 'comm_modify vel yes', a bad capacity,
+# a restitution outside (0.01, 1], an unknown tension mode.
 set -uo pipefail
 lmp=$1
 work=$(mktemp -d)
@@ -16,7 +17,7 @@ expect() {  # expect "what" "message" <input lines>
   fi
   echo "ok: $what"
 }
-scene() {  # scene DIMENSION COMM PAIR_STYLE_ARGS
+scene() {  # scene DIMENSION COMM PAIR_STYLE_ARGS [PAIR_COEFF_KEYWORDS]
   cat <<IN
 dimension $1
 units si
@@ -29,7 +30,7 @@ create_atoms 1 single -0.01 0 0 units box
 create_atoms 1 single 0.01 0 0 units box
 set type 1 diameter 0.02
 pair_style elfric $3
-pair_coeff * * hertz 2.1e11 0.3 friction 0.3
+pair_coeff * * hertz 2.1e11 0.3 friction 0.3 ${4:-}
 fix move all nve/sphere
 run 1
 IN
@@ -38,3 +39,6 @@ scene 3 "comm_modify vel yes" "" | expect "3D input" "dimension 3 needs elfric's
 scene 2 "" "" | expect "no ghost velocities" "add 'comm_modify vel yes'"
 scene 2 "comm_modify vel yes" "capacity 5" | expect "capacity 5" "capacity = 5 must be one of 4, 8, 16, 32, 64"
 scene 2 "comm_modify vel yes" "exchange maybe" | expect "exchange maybe" "exchange = 'maybe' must be yes or no"
+scene 2 "comm_modify vel yes" "" "restitution 1.5" | expect "restitution 1.5" "restitution e = 1.5, but must be in (0.01, 1]"
+scene 2 "comm_modify vel yes" "" "restitution 0" | expect "restitution 0" "restitution e = 0, but must be in (0.01, 1]"
+scene 2 "comm_modify vel yes" "" "tension maybe" | expect "tension maybe" "tension = 'maybe' must be allow or clip"

@@ -10,6 +10,7 @@
 
 #include <elfric/history/tangential_law.hpp>
 #include <elfric/laws/hertz.hpp>
+#include <elfric/models/restitution.hpp>
 
 #include "contact_model.hpp"
 
@@ -140,4 +141,30 @@ TEST_CASE("zero step and gross slip") {
   CHECK(apart.normal == 0);
   CHECK(apart.tangential == 0);
   CHECK(el::report_contact(m, R, s.data()).bands == 0);
+}
+
+TEST_CASE("restitution damping") {
+  // Tsuji et al. 1992 (Powder Technol. 71:239): F_n = F_e + alpha sqrt(M K) zeta^(1/4) zeta_dot,
+  // K = (4/3) E* sqrt(R), alpha from elfric's exact e(alpha) (the value elfric chung-ooi uses).
+  auto m = steel();
+  CHECK(el::normal_force(m, R, 1e-6, 5.0, 0.03, 0.2) == 5.0);  // e = 1: the elastic force itself
+  el::set_restitution(m, 0.5, false);
+  CHECK(m.damping_alpha == elfric::tsuji_damping_for(0.5).alpha);
+  CHECK(m.damping_alpha == Approx(0.481769).epsilon(1e-5));  // docs/chung_ooi.md's table
+  const double K = 4.0 / 3.0 * m.effective_modulus * std::sqrt(R), M = 0.03, zeta = 1e-6, rate = 0.2;
+  const double fe = K * std::pow(zeta, 1.5);
+  const double damped = fe + m.damping_alpha * std::sqrt(M * K) * std::pow(zeta, 0.25) * rate;
+  CHECK(el::normal_force(m, R, zeta, fe, M, rate) == Approx(damped).epsilon(1e-14));
+  // Separating fast: the viscous pull exceeds F_e; 'clip' keeps the total at 0 (its own alpha).
+  CHECK(el::normal_force(m, R, zeta, fe, M, -100.0) < 0);
+  el::set_restitution(m, 0.5, true);
+  CHECK(m.damping_alpha == elfric::tsuji_damping_for(0.5, true).alpha);
+  CHECK(el::normal_force(m, R, zeta, fe, M, -100.0) == 0);
+  for (const double bad : {0.0, 1.5, -0.2})
+    try {
+      el::set_restitution(m, bad, false);
+      FAIL("accepted e = " << bad);
+    } catch (const std::invalid_argument& e) {
+      CHECK_THAT(e.what(), Catch::Contains("restitution e"));
+    }
 }
