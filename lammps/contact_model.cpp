@@ -50,9 +50,10 @@ tangential_law<hertz_law> engine(const contact_material& m, double relative_radi
 }  // namespace
 
 contact_material make_material(double young_modulus, double poisson_ratio, double friction, double kappa,
-                               int capacity, bool track_dissipation) {
+                               int capacity, bool track_dissipation, bool against_plane) {
   try {
-    const auto pair = contact_pair::equal(material(young_modulus, poisson_ratio));
+    const material body(young_modulus, poisson_ratio);
+    const auto pair = against_plane ? contact_pair::rigid(body) : contact_pair::equal(body);
     if (!(friction >= 0) || !std::isfinite(friction))
       throw std::invalid_argument(fmt::format("friction = {} must be finite and >= 0", friction));
     if (kappa != 0 && !(kappa > 0 && std::isfinite(kappa)))

@@ -11,9 +11,10 @@
 namespace elfric::lammps {
 
 /// What one type pair of `pair_style elfric` fixes: equal bodies of modulus E and Poisson's
-/// ratio ν (E* and κ follow), Coulomb's f, and the memory capacity (bands per contact).
+/// ratio ν (E* and κ follow), or one such body against a rigid plane, Coulomb's f, and the
+/// memory capacity (bands per contact).
 struct contact_material {
-  double effective_modulus;  ///< E* = E/(2(1 − ν²)) of two equal bodies
+  double effective_modulus;  ///< E* = E/(2(1 − ν²)) of two equal bodies, E/(1 − ν²) against a rigid plane
   double friction;           ///< f
   double kappa;              ///< compliance ratio κ (default (2 − ν)/(2(1 − ν)) of the bodies)
   int capacity;              ///< bands kept per contact: 4, 8, 16, 32 or 64
@@ -21,12 +22,14 @@ struct contact_material {
   double restitution = 1;    ///< the prescribed normal restitution e (1: elastic, no damping)
   double damping_alpha = 0;  ///< Tsuji's α for e, from elfric's exact e(α) (models/restitution.hpp)
   bool clip_tension = false;  ///< the total normal force is max(0, F_e + F_d)
+  int plane_type = 0;         ///< the host's type whose atoms are rigid planes in this pair (0: none)
 };
 
-/// Equal bodies (E, ν): E* and κ from elfric's material model; κ overridden when kappa > 0.
+/// Equal bodies (E, ν), or with against_plane a body (E, ν) against a rigid plane: E* and κ from
+/// elfric's material model (contact_pair::equal or ::rigid); κ overridden when kappa > 0.
 /// Throws std::invalid_argument with a sentence naming the bad parameter and its value.
 contact_material make_material(double young_modulus, double poisson_ratio, double friction, double kappa,
-                               int capacity, bool track_dissipation);
+                               int capacity, bool track_dissipation, bool against_plane = false);
 
 /// Adds Tsuji's normal damping for the restitution e of a binary Hertz impact (α solved from
 /// elfric's exact e(α); e = 1: none) and, with clip_tension, the no-pull variant of that e(α).

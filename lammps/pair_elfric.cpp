@@ -8,6 +8,7 @@
 //   force on i: F_n n − F_x t, on j the opposite; torque r_i F_x ẑ on i and r_j F_x ẑ on j;
 //   F_n = F_z + Tsuji's damping (restitution e < 1: contact_model's normal_force, the approach
 //   rate −(v_i − v_j)·n at the half step, the normal mass m_i m_j/(m_i + m_j) of two free bodies).
+// Against an atom of a pair's plane type (frozen): E* of a rigid body, R and M_n of the other atom.
 // The lever arm is the radius in both the velocity and the torque, so the friction force does
 // exactly the work the engine dissipates (the reduced model's contact point, as elfric's scenes).
 // ξ is a scalar along t: when the pair turns, t turns with it and nothing needs projecting; under
@@ -105,19 +106,21 @@ void PairElfric::settings(int narg, char** arg) {
   }
 }
 
-// The optional keywords after 'friction f': [kappa k] [restitution e] [tension allow|clip].
+// The optional keywords after 'friction f': [kappa k] [restitution e] [tension allow|clip] [plane T].
 PairElfric::coeff_options PairElfric::coeff_keywords(int narg, char** arg) {
   coeff_options o;
   for (int iarg = 7; iarg < narg; iarg += 2) {
     const std::string key = arg[iarg];
-    if ((key != "kappa" && key != "restitution" && key != "tension") || iarg + 1 >= narg)
-      error->all(FLERR, "pair_coeff for elfric: unknown or incomplete keyword '{}' (expected 'kappa k', 'restitution e' or 'tension allow|clip')",
-                 arg[iarg]);
+    if ((key != "kappa" && key != "restitution" && key != "tension" && key != "plane") || iarg + 1 >= narg)
+      error->all(FLERR, "pair_coeff for elfric: unknown or incomplete keyword '{}' (expected 'kappa k', 'restitution e', "
+                 "'tension allow|clip' or 'plane T')", arg[iarg]);
     const std::string value = arg[iarg + 1];
     if (key == "tension") {
       if (value != "allow" && value != "clip")
         error->all(FLERR, "pair_coeff for elfric: tension = '{}' must be allow or clip", value);
       o.clip_tension = value == "clip";
+    } else if (key == "plane") {
+      o.plane = utils::inumeric(FLERR, arg[iarg + 1], false, lmp);
     } else if (key == "restitution") {
       o.restitution = utils::numeric(FLERR, arg[iarg + 1], false, lmp);  // checked by set_restitution
     } else {
@@ -128,10 +131,10 @@ PairElfric::coeff_options PairElfric::coeff_keywords(int narg, char** arg) {
   return o;
 }
 
-// pair_coeff I J hertz E nu friction f [kappa k] [restitution e] [tension allow|clip]
+// pair_coeff I J hertz E nu friction f [kappa k] [restitution e] [tension allow|clip] [plane T]
 void PairElfric::coeff(int narg, char** arg) {
   if (narg < 7 || strcmp(arg[2], "hertz") != 0 || strcmp(arg[5], "friction") != 0)
-    error->all(FLERR, "pair_coeff for elfric: expected 'I J hertz E nu friction f [kappa k] [restitution e] [tension allow|clip]'");
+    error->all(FLERR, "pair_coeff for elfric: expected 'I J hertz E nu friction f [kappa k] [restitution e] [tension allow|clip] [plane T]'");
   if (!allocated) allocate();
   int ilo, ihi, jlo, jhi;
   utils::bounds(FLERR, arg[0], 1, atom->ntypes, ilo, ihi, error);
@@ -140,13 +143,18 @@ void PairElfric::coeff(int narg, char** arg) {
   const double poisson = utils::numeric(FLERR, arg[4], false, lmp);
   const double friction = utils::numeric(FLERR, arg[6], false, lmp);
   const coeff_options o = coeff_keywords(narg, arg);
+  // A plane is one side of one pair of two different types: no wildcards, no plane-plane pair.
+  if (o.plane != 0 && (ilo != ihi || jlo != jhi || ilo == jlo || (o.plane != ilo && o.plane != jlo)))
+    error->all(FLERR, "pair_coeff for elfric: plane = {} must be one of the two different types I J of this pair_coeff "
+               "(single types, no wildcards)", o.plane);
   el::contact_material m{};
   try {
-    m = el::make_material(young, poisson, friction, o.kappa, capacity_, dissipation_);
+    m = el::make_material(young, poisson, friction, o.kappa, capacity_, dissipation_, o.plane != 0);
     el::set_restitution(m, o.restitution, o.clip_tension);
   } catch (const std::invalid_argument& e) {
     error->all(FLERR, "pair_coeff for elfric: {}", e.what());
   }
+  m.plane_type = o.plane;
   for (int i = ilo; i <= ihi; i++)
     for (int j = std::max(jlo, i); j <= jhi; j++) {
       material(i, j) = material(j, i) = m;
@@ -168,6 +176,7 @@ void PairElfric::init_style() {
       if (material(i, j).capacity != capacity_ || material(i, j).track_dissipation != dissipation_)
         error->all(FLERR, "pair_style elfric: settings changed after pair_coeff {} {}: repeat the pair_coeff", i, j);
 
+  check_planes();
   state_size_ = static_cast<int>(el::state_doubles(capacity_));
   scratch_.assign(static_cast<std::size_t>(state_size_), 0.0);
   const int request = neighbor->request(this, instance_me);
@@ -180,6 +189,23 @@ void PairElfric::init_style() {
         kDummyId, std::string(kHistoryId) + " all elfric/history " + std::to_string(state_size_), 1));
   history_->pair = this;
   history_->forget_on_migration = !exchange_;
+}
+
+// A plane's atoms must not move: the contact takes the other body's mass alone (as pair granular
+// does for frozen atoms) and no plane force may act back. So every one must be in a fix freeze's group.
+void PairElfric::check_planes() {
+  int frozen_bit = 0;
+  const int ifix = modify->find_fix_by_style("^freeze");
+  if (ifix >= 0) frozen_bit = modify->fix[ifix]->groupbit;
+  int moving = 0;
+  for (int k = 0; k < atom->nlocal; k++)
+    for (int t = 1; t <= atom->ntypes; t++)
+      if (material(atom->type[k], t).plane_type == atom->type[k] && !(atom->mask[k] & frozen_bit)) moving = atom->type[k];
+  int any = 0;
+  MPI_Allreduce(&moving, &any, 1, MPI_INT, MPI_MAX, world);
+  if (any)
+    error->all(FLERR, "pair_style elfric: atoms of plane type {} must not move: put them in the group of a 'fix freeze' "
+               "(and leave them out of the integrator's group)", any);
 }
 
 double PairElfric::init_one(int i, int j) {
@@ -199,6 +225,19 @@ void PairElfric::transfer_history(double* source, double* target) {
   std::memcpy(target, source, sizeof(double) * static_cast<std::size_t>(state_size_));
 }
 
+// R* and M_n of contact (i, j): two free spheres, or a sphere against a rigid plane (an atom of the
+// pair's plane type: its radius only places the surface, which is flat at the contact).
+PairElfric::contact_bodies PairElfric::bodies_of(int i, int j, const el::contact_material& m) const {
+  const double* radius = atom->radius;
+  const double* rmass = atom->rmass;
+  const int* type = atom->type;
+  if (m.plane_type != 0 && type[i] != type[j]) {
+    const int body = type[j] == m.plane_type ? i : j;
+    return {radius[body], rmass[body]};
+  }
+  return {radius[i] * radius[j] / (radius[i] + radius[j]), rmass[i] * rmass[j] / (rmass[i] + rmass[j])};
+}
+
 void PairElfric::compute(int eflag, int vflag) {
   ev_init(eflag, vflag);
   double** x = atom->x;
@@ -207,7 +246,6 @@ void PairElfric::compute(int eflag, int vflag) {
   double** omega = atom->omega;
   double** torque = atom->torque;
   const double* radius = atom->radius;
-  const double* rmass = atom->rmass;
   const int* type = atom->type;
   const int nlocal = atom->nlocal;
   const bool newton = force->newton_pair;
@@ -235,13 +273,12 @@ void PairElfric::compute(int eflag, int vflag) {
                         (radius[i] * omega[i][2] + radius[j] * omega[j][2]);
       double* target = state;
       if (!advance) target = static_cast<double*>(std::memcpy(scratch_.data(), state, sizeof(double) * scratch_.size()));
-      const double reff = radius[i] * radius[j] / radsum;
-      const auto force_on = el::step_contact(m, reff, target, radsum - r, advance ? vt * dt_ : 0.0);
+      const contact_bodies bodies = bodies_of(i, j, m);
+      const auto force_on = el::step_contact(m, bodies.relative_radius, target, radsum - r, advance ? vt * dt_ : 0.0);
       // Tsuji's damping with the approach rate at the half-step velocities (those LAMMPS's
-      // granular styles use too); the normal mass of the two free bodies.
+      // granular styles use too).
       const double approach = -((v[i][0] - v[j][0]) * nx + (v[i][1] - v[j][1]) * ny);
-      const double fn = el::normal_force(m, reff, radsum - r, force_on.normal,
-                                         rmass[i] * rmass[j] / (rmass[i] + rmass[j]), approach);
+      const double fn = el::normal_force(m, bodies.relative_radius, radsum - r, force_on.normal, bodies.normal_mass, approach);
       const double fx = fn * nx - force_on.tangential * tx;
       const double fy = fn * ny - force_on.tangential * ty;
       f[i][0] += fx;
@@ -278,8 +315,8 @@ double PairElfric::single(int i, int j, int itype, int jtype, double rsq, double
   const double radsum = atom->radius[i] + atom->radius[j];
   const double* state = rsq < radsum * radsum ? history_of(i, j) : nullptr;
   if (!state) return 0;
-  const double reff = atom->radius[i] * atom->radius[j] / radsum;
-  const auto rep = el::report_contact(material(itype, jtype), reff, state);
+  const el::contact_material& m = material(itype, jtype);
+  const auto rep = el::report_contact(m, bodies_of(i, j, m).relative_radius, state);
   svector[FX] = rep.tangential_force;
   svector[STICK_LEVEL] = rep.stick_level;
   svector[BANDS] = rep.bands;

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// pair_style elfric: granular contact of equal discs, Hertz normal force (optionally Tsuji-damped for a restitution e) and elfric's exact tangential memory (2D).
+// pair_style elfric: granular contact of equal discs (or a disc and a frozen rigid plane atom), Hertz normal force (optionally Tsuji-damped for a restitution e) and elfric's exact tangential memory (2D).
 #pragma once
 #include <vector>
 
@@ -38,8 +38,14 @@ class PairElfric : public Pair {
     double kappa = 0;        // 0: from the materials
     double restitution = 1;  // 1: no damping
     bool clip_tension = false;
+    int plane = 0;  // the type whose atoms are rigid planes (0: none)
   };
   coeff_options coeff_keywords(int narg, char** arg);
+  struct contact_bodies {
+    double relative_radius, normal_mass;
+  };
+  contact_bodies bodies_of(int i, int j, const elfric::lammps::contact_material& m) const;
+  void check_planes();
   void allocate();
   const double* history_of(int i, int j) const;
 

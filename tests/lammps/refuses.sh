@@ -2,7 +2,8 @@
 # SPDX-License-Identifier: MIT
 # elfric-lammps refuses what it cannot do exactly, each with a message that says why:
 # 3D input (no two-component memory yet), a missing 'comm_modify vel yes', a bad capacity,
-# a restitution outside (0.01, 1], an unknown tension mode.
+# a restitution outside (0.01, 1], an unknown tension mode, a plane type not in the pair, a plane
+# whose atoms are not frozen.
 set -uo pipefail
 lmp=$1
 work=$(mktemp -d)
@@ -42,3 +43,27 @@ scene 2 "comm_modify vel yes" "exchange maybe" | expect "exchange maybe" "exchan
 scene 2 "comm_modify vel yes" "" "restitution 1.5" | expect "restitution 1.5" "restitution e = 1.5, but must be in (0.01, 1]"
 scene 2 "comm_modify vel yes" "" "restitution 0" | expect "restitution 0" "restitution e = 0, but must be in (0.01, 1]"
 scene 2 "comm_modify vel yes" "" "tension maybe" | expect "tension maybe" "tension = 'maybe' must be allow or clip"
+plane() {  # plane PAIR_COEFF_1_2_KEYWORDS FREEZE_LINE: a disc against a plane atom of type 2
+  cat <<IN
+dimension 2
+units si
+atom_style sphere
+boundary f f p
+comm_modify vel yes
+region box block -1 1 -1 1 -0.01 0.01
+create_box 2 box
+create_atoms 1 single -0.01 0 0 units box
+create_atoms 2 single 0.5 0 0 units box
+set type 1 diameter 0.02
+set type 2 diameter 1
+pair_style elfric
+pair_coeff * * hertz 2.1e11 0.3 friction 0.3
+pair_coeff 1 2 hertz 2.1e11 0.3 friction 0.3 $1
+group planes type 2
+$2
+neighbor 0.001 nsq
+run 1
+IN
+}
+plane "plane 3" "" | expect "plane 3" "plane = 3 must be one of the two different types I J of this pair_coeff"
+plane "plane 2" "" | expect "plane not frozen" "atoms of plane type 2 must not move: put them in the group of a 'fix freeze'"

@@ -45,6 +45,10 @@ TEST_CASE("contact material") {
   CHECK(m.effective_modulus == Approx(E / (2 * (1 - NU * NU))).epsilon(1e-15));
   CHECK(m.kappa == Approx((2 - NU) / (2 * (1 - NU))).epsilon(1e-15));
   CHECK(el::make_material(E, NU, F, 1.5, 16, true).kappa == 1.5);
+  // Against a rigid plane only the body's own compliance: E* = E/(1 - nu^2) (Johnson 1985, §4.2), the same kappa.
+  const auto plane = el::make_material(E, NU, F, 0, 16, true, true);
+  CHECK(plane.effective_modulus == Approx(E / (1 - NU * NU)).epsilon(1e-15));
+  CHECK(plane.kappa == Approx((2 - NU) / (2 * (1 - NU))).epsilon(1e-15));
   const auto refused = [](auto make, const char* word) {
     try {
       make();
