@@ -1,13 +1,13 @@
 #!/usr/bin/env python3
 # SPDX-License-Identifier: MIT
-"""elfric-lammps against `elfric chung-ooi` on tests 1, 3, 4, 7 and 8 of Chung & Ooi (2011).
+"""elfric-lammps against `elfric chung-ooi` on tests 1, 2, 3, 4, 7 and 8 of Chung & Ooi (2011).
 
 Usage: chung_ooi_check.py ELFRIC ELFRIC_LAMMPS INPUT [--table] [--steps N] [--points N]
 
 For each case, `elfric chung-ooi --test T --material M --steps N --points P` gives the scene's CSV
 rows and lammps/examples/chung_ooi.in runs the same bodies, material, velocities, spins, friction
 and restitution (`pair_coeff ... restitution e`; a rigid plane as a frozen atom, `plane 2`) with the
-scene's time step. From a dump of every step the checker measures what the CSV reports (test 1:
+scene's time step. From a dump of every step the checker measures what the CSV reports (tests 1, 2:
 contact duration, largest overlap, peak force, e_out; test 3: e_out, duration, peak force; test 4:
 tangential restitution, spin, rebound angle, e_out; test 7: both spheres' tangential velocity and
 spin after; test 8: beta = -(slip after)/(slip before) and tan recoil, also with `tension clip`),
@@ -26,15 +26,18 @@ import tempfile
 
 # The scene's materials (models/chung_ooi.cpp): E, nu, density.
 MATERIALS = {"glass": (48e9, 0.20, 2800), "limestone": (20e9, 0.25, 2500), "al-alloy": (70e9, 0.33, 2700),
-             "copper": (1.2e11, 0.35, 8900), "nylon": (2.5e9, 0.40, 1000), "al-oxide": (380e9, 0.23, 4000)}
+             "copper": (1.2e11, 0.35, 8900), "nylon": (2.5e9, 0.40, 1000), "al-oxide": (380e9, 0.23, 4000),
+             "mg-alloy": (40e9, 0.35, 1800)}
 # Each case: the test and material, radii of a and b, normal speeds of a and b, friction, restitution
 # (None: each row's e_in, test 3), whether b's contact point moves with a's (spinb 1, test 7) or b
 # does not spin (0), the damping's tension mode (allow: Tsuji's model, the default of both; clip:
-# max(0, F_e + F_d)), and whether b is a rigid plane (tests 3, 4: a frozen atom 10 000 times a's
-# radius, `pair_coeff ... plane 2`; its mass is not used). Test 4's incidence is the centre's.
+# max(0, F_e + F_d)), and whether b is a rigid plane (tests 2, 3, 4: a frozen atom 10^3 (test 2:
+# normal only, where round-off in |x_a - x_b| grows with its size) or 10^4 times a's radius,
+# `pair_coeff ... plane 2`; its mass is not used). Test 4's incidence is the centre's.
 CASES = [
     dict(test=1, material="glass", ra=0.01, rb=0.01, va=10, vb=-10, f=0, e=1),
     dict(test=1, material="limestone", ra=0.01, rb=0.01, va=10, vb=-10, f=0, e=1),
+    dict(test=2, material="mg-alloy", ra=0.1, rb=100, va=0.2, vb=0, f=0, e=1, plane=True),
     dict(test=3, material="al-oxide", ra=0.0025, rb=25, va=3.9, vb=0, f=0, e=None, plane=True),
     dict(test=4, material="al-oxide", ra=0.0025, rb=25, va=3.9, vb=0, f=0.092, e=0.98, plane=True),
     dict(test=7, material="al-alloy", ra=0.1, rb=0.1, va=0.2, vb=-0.2, f=0.4, e=0.5, spinb=1),
@@ -44,9 +47,9 @@ CASES = [
 ]
 # Largest accepted |LAMMPS - scene| per quantity, and why. `elfric chung-ooi` prints 10 significant
 # digits, so a relative 1e-9 is the CSV's own resolution (rounding up to 5e-10 for a leading 1).
-# Test 1 is elastic: both integrate the same velocity-Verlet positions, and only round-off and
-# LAMMPS's geometry (the overlap r_a + r_b - |x_a - x_b|) separate them: agreement to the CSV's
-# digits. With damping (tests 3, 4, 7, 8) LAMMPS's force takes the half-step approach rate (velocity
+# Tests 1 and 2 are elastic: both integrate the same velocity-Verlet positions, and only round-off
+# and LAMMPS's geometry (the overlap r_a + r_b - |x_a - x_b|) separate them: agreement to the CSV's
+# digits (test 2 so checks the plane's E*, R* and M_n exactly). With damping (tests 3, 4, 7, 8) LAMMPS's force takes the half-step approach rate (velocity
 # Verlet, as LAMMPS's own granular styles), the scene the end-of-step one (trapezoidal, solved
 # exactly): both consistent, they differ by O(dt) (measured: beta_out 1.3e-3, 6.8e-4, 1.9e-4 at 1000,
 # 2000, 8000 steps). Test 8's normal also turns as the centres move sideways (LAMMPS's geometry;
@@ -56,7 +59,7 @@ CASES = [
 # v_t^2 t_c/(10^4 R v_n) = 1.7e-5 at 85 deg (1.7e-4 with 10^3 R: measured both). tan_recoil = beta
 # tan(theta_in)/e: at 65 deg 4.3 times beta's difference.
 TOLERANCES = {
-    "duration": 1e-9, "max_overlap": 1e-9, "max_force": 1e-9, "e_out": 1e-9,  # relative, test 1
+    "duration": 1e-9, "max_overlap": 1e-9, "max_force": 1e-9, "e_out": 1e-9,  # relative, tests 1, 2
     "duration_damped": 2e-3, "max_force_damped": 2e-3,  # relative, test 3 (measured <= 1.6e-4, 6.6e-4)
     "e_out_damped": 1e-3,  # absolute: against the scene's e_out (tests 3, 4) or the prescribed e (7, 8)
     "vt_out": 1e-12,       # m/s, test 7: no relative slip, both exactly 0
@@ -171,7 +174,7 @@ def check_incidence(case, row, m):
 def compare_row(case, row, m):
     """[(quantity, scene value, LAMMPS value, difference, tolerance)] of one row."""
     test, e, T = case["test"], case["e"], TOLERANCES
-    if test == 1:
+    if test in (1, 2):
         return [(q, row[q], m[q], relative(m[q], row[q]), T[q]) for q in ("duration", "max_overlap", "max_force", "e_out")]
     if test == 3:
         return [("e_out", row["e_out"], m["e_out"], abs(m["e_out"] - row["e_out"]), T["e_out_damped"]),
