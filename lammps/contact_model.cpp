@@ -11,6 +11,7 @@
 #include <elfric/history/tangential_law.hpp>
 #include <elfric/laws/hertz.hpp>
 #include <elfric/models/material.hpp>
+#include <elfric/models/restitution.hpp>
 
 namespace elfric::lammps {
 namespace {
@@ -49,9 +50,10 @@ tangential_law<hertz_law> engine(const contact_material& m, double relative_radi
 }  // namespace
 
 contact_material make_material(double young_modulus, double poisson_ratio, double friction, double kappa,
-                               int capacity, bool track_dissipation) {
+                               int capacity, bool track_dissipation, bool against_plane) {
   try {
-    const auto pair = contact_pair::equal(material(young_modulus, poisson_ratio));
+    const material body(young_modulus, poisson_ratio);
+    const auto pair = against_plane ? contact_pair::rigid(body) : contact_pair::equal(body);
     if (!(friction >= 0) || !std::isfinite(friction))
       throw std::invalid_argument(fmt::format("friction = {} must be finite and >= 0", friction));
     if (kappa != 0 && !(kappa > 0 && std::isfinite(kappa)))
@@ -64,6 +66,25 @@ contact_material make_material(double young_modulus, double poisson_ratio, doubl
   } catch (const std::exception& e) {  // elfric's invalid_parameter: one type for the pair style
     throw std::invalid_argument(e.what());
   }
+}
+
+void set_restitution(contact_material& m, double restitution, bool clip_tension) {
+  try {
+    const tsuji_damping d = tsuji_damping_for(restitution, clip_tension);
+    m.restitution = restitution, m.damping_alpha = d.alpha, m.clip_tension = clip_tension;
+  } catch (const std::invalid_argument&) {
+    throw;
+  } catch (const std::exception& e) {  // model_error: no α found
+    throw std::invalid_argument(fmt::format("restitution = {}: {}", restitution, e.what()));
+  }
+}
+
+double normal_force(const contact_material& m, double relative_radius, double zeta, double elastic,
+                    double normal_mass, double approach_rate) noexcept {
+  if (m.damping_alpha == 0 && !m.clip_tension) return elastic;
+  const tsuji_damping d{m.damping_alpha, m.clip_tension};
+  const double stiffness = hertz_law(m.effective_modulus, relative_radius).force(1.0);  // K of K ζ^{3/2}
+  return tsuji_normal_force(d, elastic, tsuji_viscosity(d, normal_mass, stiffness, zeta) * approach_rate);
 }
 
 std::size_t state_doubles(int capacity) {
