@@ -13,17 +13,17 @@
 
 namespace elfric::test {
 
-/// |F_x| <= f F_z, |q| <= f p everywhere, q = ±f p in the slip zone (16 radii, tolerances
-/// relative to f·p_peak as in test_history_all_laws.cpp).
+/// The first of Coulomb's conditions that the state breaks, or nullptr: |F_x| <= f F_z,
+/// |q| <= f p everywhere, q = ±f p in the slip zone (16 radii, tolerances relative to f·p_peak
+/// as in test_history_all_laws.cpp). No assertion inside, so that a loop over 10⁶ steps can
+/// afford it after every step.
 template <class Law, class S>
-void check_coulomb(const tangential_law<Law>& engine, const contact_state<S>& st) {
+const char* coulomb_violation(const tangential_law<Law>& engine, const contact_state<S>& st) {
   const Law& law = engine.law();
   const double f = engine.friction_coefficient();
-  const double fz = law.force(st.lambda);
-  INFO(law.name() << " at lambda = " << st.lambda << ", Fz = " << fz << ", Fx = " << st.tangential_force);
-  REQUIRE(std::isfinite(st.tangential_force));
-  REQUIRE(std::abs(st.tangential_force) <= f * fz * (1 + 1e-12));
-  if (!(st.lambda > 0)) return;
+  if (!std::isfinite(st.tangential_force)) return "F_x is not finite";
+  if (!(std::abs(st.tangential_force) <= f * law.force(st.lambda) * (1 + 1e-12))) return "|F_x| > f F_z";
+  if (!(st.lambda > 0)) return nullptr;
   const auto zone = engine.slip(st);
   constexpr int points = 16;
   double peak = 0;
@@ -31,9 +31,19 @@ void check_coulomb(const tangential_law<Law>& engine, const contact_state<S>& st
   for (int i = 0; i < points; ++i) {
     const double x = zone.contact_radius * (i + 0.5) / points;
     const double fp = f * law.pressure(x, st.lambda), q = engine.traction(st, x);
-    REQUIRE(std::abs(q) <= fp + 1e-10 * f * peak);
-    if (zone.direction != 0 && x > zone.stick_radius * (1 + 1e-6)) REQUIRE(std::abs(q - zone.direction * fp) <= 1e-8 * f * peak);
+    if (!(std::abs(q) <= fp + 1e-10 * f * peak)) return "|q| > f p somewhere";
+    if (zone.direction != 0 && x > zone.stick_radius * (1 + 1e-6) && !(std::abs(q - zone.direction * fp) <= 1e-8 * f * peak))
+      return "q != ±f p in the slip zone";
   }
+  return nullptr;
+}
+
+template <class Law, class S>
+void check_coulomb(const tangential_law<Law>& engine, const contact_state<S>& st) {
+  const char* violation = coulomb_violation(engine, st);
+  INFO(engine.law().name() << " at lambda = " << st.lambda << ", Fz = " << engine.law().force(st.lambda)
+                           << ", Fx = " << st.tangential_force << ": " << (violation ? violation : "ok"));
+  REQUIRE(violation == nullptr);
 }
 
 /// One step of a path: displacement control (ζ, ξ) or force control (F_z, F_x).
