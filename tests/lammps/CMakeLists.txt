@@ -19,7 +19,7 @@ if(Python3_FOUND AND TARGET elfric_cli)
            COMMAND ${Python3_EXECUTABLE} ${check} scene $<TARGET_FILE:elfric_cli> $<TARGET_FILE:elfric_lammps> ${impact_input})
 endif()
 if(Python3_FOUND AND TARGET elfric_cli)
-  # Chung & Ooi (2011) tests 1, 7, 8 (two spheres, Tsuji damping, spin) against `elfric chung-ooi`
+  # Chung & Ooi (2011) tests 1 to 8 (spheres and rigid planes, Tsuji damping, spin) against `elfric chung-ooi`
   add_test(NAME lammps.chung_ooi
            COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/chung_ooi_check.py $<TARGET_FILE:elfric_cli>
                    $<TARGET_FILE:elfric_lammps> ${PROJECT_SOURCE_DIR}/lammps/examples/chung_ooi.in)

@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
 # SPDX-License-Identifier: MIT
-"""elfric-lammps against `elfric chung-ooi` on tests 1, 2, 3, 4, 7 and 8 of Chung & Ooi (2011).
+"""elfric-lammps against `elfric chung-ooi` on tests 1 to 8 of Chung & Ooi (2011).
 
 Usage: chung_ooi_check.py ELFRIC ELFRIC_LAMMPS INPUT [--table] [--steps N] [--points N]
 
@@ -9,12 +9,13 @@ rows and lammps/examples/chung_ooi.in runs the same bodies, material, velocities
 and restitution (`pair_coeff ... restitution e`; a rigid plane as a frozen atom, `plane 2`) with the
 scene's time step. From a dump of every step the checker measures what the CSV reports (tests 1, 2:
 contact duration, largest overlap, peak force, e_out; test 3: e_out, duration, peak force; test 4:
-tangential restitution, spin, rebound angle, e_out; test 7: both spheres' tangential velocity and
-spin after; test 8: beta = -(slip after)/(slip before) and tan recoil, also with `tension clip`),
-plus e_out against the prescribed e in tests 7 and 8, and fails if a difference exceeds its
-tolerance (TOLERANCES, with the reason for each). --steps N (default 2000) sets the steps per
-contact duration of both, --points P (2, 3, 5, 9 or 17; default 5) the incidences of tests 7 and 8
-(tests 3 and 4: two rows each); --table prints the Markdown table of docs/chung_ooi.md.
+tangential restitution, spin, rebound angle, e_out; test 5: the recoil (slip after)/(f v_n after)
+and the spin R omega/(f v_n); test 7: both spheres' tangential velocity and spin after; tests 6 and
+8: beta = -(slip after)/(slip before) and tan recoil, test 8 also with `tension clip`), plus e_out
+against the prescribed e in tests 5 to 8, and fails if a difference exceeds its tolerance
+(TOLERANCES, with the reason for each). --steps N (default 2000) sets the steps per contact
+duration of both, --points P (2, 3, 5, 9 or 17; default 5) the rows of tests 5 to 8 (tests 3 and 4:
+two rows each); --table prints the Markdown table of docs/chung_ooi.md.
 """
 import csv
 import io
@@ -27,19 +28,24 @@ import tempfile
 # The scene's materials (models/chung_ooi.cpp): E, nu, density.
 MATERIALS = {"glass": (48e9, 0.20, 2800), "limestone": (20e9, 0.25, 2500), "al-alloy": (70e9, 0.33, 2700),
              "copper": (1.2e11, 0.35, 8900), "nylon": (2.5e9, 0.40, 1000), "al-oxide": (380e9, 0.23, 4000),
-             "mg-alloy": (40e9, 0.35, 1800)}
+             "mg-alloy": (40e9, 0.35, 1800), "steel": (208e9, 0.30, 7850), "polyethylene": (1e9, 0.40, 1400)}
 # Each case: the test and material, radii of a and b, normal speeds of a and b, friction, restitution
 # (None: each row's e_in, test 3), whether b's contact point moves with a's (spinb 1, test 7) or b
 # does not spin (0), the damping's tension mode (allow: Tsuji's model, the default of both; clip:
-# max(0, F_e + F_d)), and whether b is a rigid plane (tests 2, 3, 4: a frozen atom 10^3 (test 2:
-# normal only, where round-off in |x_a - x_b| grows with its size) or 10^4 times a's radius,
-# `pair_coeff ... plane 2`; its mass is not used). Test 4's incidence is the centre's.
+# max(0, F_e + F_d)), and whether b is a rigid plane (tests 2 to 6: a frozen atom 10^3 (test 2:
+# normal only, where round-off in |x_a - x_b| grows with its size), 10^4 (tests 3, 4, 6) or 10^6
+# (test 5: its centre slides fastest, see TOLERANCES) times a's radius, `pair_coeff ... plane 2`;
+# its mass is not used). Tests 4 and 5 give the centre's speed along the plane, tests 6 to 8 spin.
 CASES = [
     dict(test=1, material="glass", ra=0.01, rb=0.01, va=10, vb=-10, f=0, e=1),
     dict(test=1, material="limestone", ra=0.01, rb=0.01, va=10, vb=-10, f=0, e=1),
     dict(test=2, material="mg-alloy", ra=0.1, rb=100, va=0.2, vb=0, f=0, e=1, plane=True),
     dict(test=3, material="al-oxide", ra=0.0025, rb=25, va=3.9, vb=0, f=0, e=None, plane=True),
     dict(test=4, material="al-oxide", ra=0.0025, rb=25, va=3.9, vb=0, f=0.092, e=0.98, plane=True),
+    dict(test=5, material="steel", ra=0.01, rb=1e4, va=5, vb=0, f=0.3, e=1, plane=True),
+    dict(test=5, material="polyethylene", ra=0.01, rb=1e4, va=5, vb=0, f=0.3, e=1, plane=True),
+    dict(test=6, material="al-alloy", ra=0.1, rb=1000, va=0.2, vb=0, f=0.4, e=0.5, plane=True),
+    dict(test=6, material="nylon", ra=0.1, rb=1000, va=0.2, vb=0, f=0.4, e=0.5, plane=True),
     dict(test=7, material="al-alloy", ra=0.1, rb=0.1, va=0.2, vb=-0.2, f=0.4, e=0.5, spinb=1),
     dict(test=8, material="al-alloy", ra=0.1, rb=0.5, va=0.2, vb=0, f=0.4, e=0.5),
     dict(test=8, material="nylon", ra=0.1, rb=0.5, va=0.2, vb=0, f=0.4, e=0.5),
@@ -57,7 +63,15 @@ CASES = [
 # along the initial normal. Test 4's plane is a sphere of 10^4 R: sliding over it turns the normal
 # by (tangential displacement)/(10^4 R), which the centre's speed v_t turns into e_out at about
 # v_t^2 t_c/(10^4 R v_n) = 1.7e-5 at 85 deg (1.7e-4 with 10^3 R: measured both). tan_recoil = beta
-# tan(theta_in)/e: at 65 deg 4.3 times beta's difference.
+# tan(theta_in)/e: at 65 deg 4.3 times beta's difference. Test 5 is elastic (e = 1) but its centre
+# slides at up to 20 f v_n = 30 m/s: over a plane of 10^4 R the normal would turn enough to move
+# e_out by 6e-5 (steel) and 2.6e-4 (polyethylene, measured), so its plane is 10^6 R: e_out within
+# v_t^2 t_c/(10^6 R v_n) = 7e-7 and 2.8e-6 (measured 6.2e-7, 2.6e-6), entering the recoil through
+# v_n after (13 x 2.6e-6 at x = 20). Its recoil and spin keep a floor of 2-4e-5 at x = 1 (partial
+# slip) that the time step does not remove (spin 9.4e-6, 2.7e-5, 2.4e-5, 2.3e-5 at 200, 1000, 2000,
+# 4000 steps) and the plane (10^5-10^7 R) does not move, as test 4's spin (2e-5 relative): not
+# explained, bounded here. Test 6 is test 8 on a plane: the same
+# O(dt) of the damping (measured beta_out <= 6.5e-4, tan_recoil <= 1.6e-3).
 TOLERANCES = {
     "duration": 1e-9, "max_overlap": 1e-9, "max_force": 1e-9, "e_out": 1e-9,  # relative, tests 1, 2
     "duration_damped": 2e-3, "max_force_damped": 2e-3,  # relative, test 3 (measured <= 1.6e-4, 6.6e-4)
@@ -65,8 +79,10 @@ TOLERANCES = {
     "vt_out": 1e-12,       # m/s, test 7: no relative slip, both exactly 0
     "omega_out": 1e-9,     # relative, test 7: the spins leave unchanged
     "tangential_restitution": 1e-4, "omega_out_4": 5e-4, "rebound_angle_deg": 0.01,  # test 4 (omega relative, angle in degrees)
-    "beta_out": 2e-3,      # absolute, test 8 (normalised by the slip before; measured <= 7.9e-4)
-    "tan_recoil": 5e-3,    # absolute, test 8 (measured <= 1.8e-3)
+    "beta_out": 2e-3,      # absolute, tests 6, 8 (normalised by the slip before; measured <= 7.9e-4)
+    "tan_recoil": 5e-3,    # absolute, tests 6, 8 (measured <= 1.8e-3)
+    "e_out_5": 1e-5,       # absolute, test 5 against e = 1 (the plane's curvature: measured <= 2.6e-6)
+    "recoil_5": 2e-4, "spin_5": 2e-4,  # absolute, test 5, normalised by f v_n (measured <= 4.4e-5, 2.4e-5)
 }
 
 
@@ -124,18 +140,21 @@ def measure_pair(frames, i, j, ra, rb, dt):
 
 
 def run_lammps(lammps, script, values, workdir):
+    """Run the input with -var NAME VALUE... (a list: an index variable of several values)."""
     dump = os.path.join(workdir, "chung_ooi.dump")
-    args = [lammps, "-in", script, "-log", "none", "-screen", "none", "-var", "dump", dump]
+    args = [lammps, "-in", script, "-log", "none", "-var", "dump", dump]
     for k, v in values.items():
-        args += ["-var", k, repr(v) if isinstance(v, float) else str(v)]
-    subprocess.run(args, check=True, cwd=os.path.dirname(script))
+        args += ["-var", k] + [repr(x) if isinstance(x, float) else str(x) for x in (v if isinstance(v, list) else [v])]
+    done = subprocess.run(args, cwd=os.path.dirname(script), capture_output=True, text=True)
+    if done.returncode != 0 or "ERROR" in done.stdout:  # the input's own checks print ERROR and quit
+        raise RuntimeError(f"{' '.join(args)}: exit {done.returncode}\n{done.stdout[-2000:]}{done.stderr[-2000:]}")
     frames = read_dump(dump)
     os.remove(dump)
     return frames
 
 
 def lammps_pairs(lammps, script, case, rows, steps, points, workdir):
-    """The measured pairs, one per scene row: tests 7, 8 all rows in one run (one time step), the
+    """The measured pairs, one per scene row: tests 5 to 8 all rows in one run (one time step), the
     others one run per row (its own e or normal speed, so its own time step)."""
     E, nu, rho = MATERIALS[case["material"]]
     ra, rb, va, vb, test = case["ra"], case["rb"], case["va"], case["vb"], case["test"]
@@ -143,8 +162,12 @@ def lammps_pairs(lammps, script, case, rows, steps, points, workdir):
     common = {"E": E, "nu": nu, "f": case["f"], "tension": case.get("tension", "allow"), "Ra": ra, "Rb": rb,
               "ma": ma, "mb": mb, "vb": vb, "spinb": case.get("spinb", 0), "plane": int(case.get("plane", False)),
               "steps": int(1.6 * steps)}
-    if test in (7, 8):  # the scene's --points picks the sweep's indices k*16/(points - 1) of 5, 10, ..., 85 degrees
-        dt = scene_time_step(E, nu, case, ma, mb, va - vb, steps)
+    dt = scene_time_step(E, nu, case, ma, mb, va - vb, steps)
+    if test == 5:  # the rows' centre speeds v_t = x f v_n, one pair each (utlist), no spin
+        uts = [row["vt_over_f_vn"] * case["f"] * va for row in rows]
+        frames = run_lammps(lammps, script, dict(common, e=case["e"], va=va, ut=uts, utlist=1, npairs=len(rows), dt=dt), workdir)
+        return [measure_pair(frames, 2 * k - 1, 2 * k, ra, rb, dt) for k in range(1, len(rows) + 1)]
+    if test in (6, 7, 8):  # the scene's --points picks the sweep's indices k*16/(points - 1) of 5, 10, ..., 85 degrees
         frames = run_lammps(lammps, script, dict(common, e=case["e"], va=va, npairs=points, theta0=5,
                                                  dtheta=80 // (points - 1), dt=dt), workdir)
         return [measure_pair(frames, 2 * k - 1, 2 * k, ra, rb, dt) for k in range(1, points + 1)]
@@ -165,10 +188,17 @@ def relative(got, want):
 
 
 def check_incidence(case, row, m):
-    """Tests 7, 8: LAMMPS's slip before is the row's (from the row's own parameter)."""
+    """Tests 6 to 8: LAMMPS's slip before is the row's (from the row's own parameter)."""
     slip = case["va"] * (row["omega_in"] * case["ra"] / case["va"] if case["test"] == 7 else row["tan_incidence"])
     if abs(m["slip_in"] - (0 if case["test"] == 7 else slip)) > 1e-9 * slip or abs(m["spin_in"] - slip) > 1e-9 * slip:
         raise RuntimeError(f"test {case['test']}: LAMMPS's slip {m['slip_in']!r} and spin {m['spin_in']!r} are not the scene's row {row}")
+
+
+def check_sliding(case, row, m):
+    """Test 5: LAMMPS's centre speed before is the row's x f v_n, with no spin."""
+    ut = row["vt_over_f_vn"] * case["f"] * case["va"]
+    if abs(m["ut_in"] - ut) > 1e-12 * ut or m["spin_in"] != 0:
+        raise RuntimeError(f"test 5: LAMMPS's centre speed {m['ut_in']!r} and spin {m['spin_in']!r} are not the scene's row {row}")
 
 
 def compare_row(case, row, m):
@@ -189,8 +219,15 @@ def compare_row(case, row, m):
                 ("omega_out", row["omega_out"], omega, relative(omega, row["omega_out"]), T["omega_out_4"]),
                 ("rebound_angle_deg", row["rebound_angle_deg"], angle, abs(angle - row["rebound_angle_deg"]), T["rebound_angle_deg"]),
                 ("e_out", row["e_out"], m["e_out"], abs(m["e_out"] - row["e_out"]), T["e_out_damped"])]
+    out = [("e_out", e, m["e_out"], abs(m["e_out"] - e), T["e_out_5"] if test == 5 else T["e_out_damped"])]
+    if test == 5:
+        check_sliding(case, row, m)
+        recoil, spin = m["slip_out"] / (case["f"] * -m["vn_a"]), m["spin_a"] / (case["f"] * case["va"])
+        return out + [("recoil_vst_over_f_vcn", row["recoil_vst_over_f_vcn"], recoil,
+                       abs(recoil - row["recoil_vst_over_f_vcn"]), T["recoil_5"]),
+                      ("spin_r_omega_over_f_vn", row["spin_r_omega_over_f_vn"], spin,
+                       abs(spin - row["spin_r_omega_over_f_vn"]), T["spin_5"])]
     check_incidence(case, row, m)
-    out = [("e_out", e, m["e_out"], abs(m["e_out"] - e), T["e_out_damped"])]
     if test == 7:
         for side in ("a", "b"):
             got = m[f"spin_{side}"] / case["ra"]
@@ -213,8 +250,9 @@ def main():
     table, ok = [], True
     with tempfile.TemporaryDirectory() as workdir:
         for case in CASES:
-            # the plane tests run one LAMMPS input per row (each start costs about 0.5 s, mostly MPI's):
-            # two rows each, test 3 at e = 0.05 and 0.5, test 4 at 5 deg (partial slip) and 85 deg (sliding)
+            # tests 2 to 4 run one LAMMPS input per row (each start costs about 0.5 s, mostly MPI's):
+            # two rows each, test 3 at e = 0.05 and 0.5, test 4 at 5 deg (partial slip) and 85 deg (sliding);
+            # tests 5 to 8 share v_n across rows, so one run takes all --points rows
             if case["test"] == 3:
                 rows = [r for r in scene_rows(elfric, case, steps, 0) if r["e_in"] in (0.05, 0.5)]
             else:
