@@ -29,7 +29,9 @@ add_executable(elfric_history_tests
   test_oblique_impact.cpp)
 target_link_libraries(elfric_history_tests PRIVATE elfric::elfric Catch2::Catch2WithMain)
 target_compile_options(elfric_history_tests PRIVATE ${ELFRIC_WARNINGS})
-catch_discover_tests(elfric_history_tests)
+# [long] (10⁷ segments) carries the ctest label `long`, left out of the sanitizer pass (tests/engine/CMakeLists.txt).
+catch_discover_tests(elfric_history_tests TEST_SPEC "~[long]" TEST_LIST elfric_history_tests_short)
+catch_discover_tests(elfric_history_tests TEST_SPEC "[long]" TEST_LIST elfric_history_tests_long PROPERTIES LABELS long)
 
 # The command-line tool: output against independently computed values, help text, bad input.
 if(TARGET elfric_cli)
