@@ -56,8 +56,8 @@ class tangential_law {
   tangential_law(Law law, double friction_coefficient, double compliance_ratio,
                  history_options options = {})
       : law_(std::move(law)),
-        f_(detail::require_nonnegative("tangential law", "friction coefficient f", friction_coefficient)),
-        kappa_(detail::require_positive("tangential law", "kappa", compliance_ratio)),
+        f_(detail::require_zero_or_normal("tangential law", "friction coefficient f", friction_coefficient)),
+        kappa_(detail::require_normal_positive("tangential law", "kappa", compliance_ratio)),
         delta_(detail::require_nonnegative("tangential law", "merge tolerance", options.merge_tolerance)),
         track_(options.track_dissipation && Law::has_finite_approach) {}
 

@@ -2,6 +2,7 @@
 // elfric error type: bad input names the parameter and the value (checked once, at construction).
 #pragma once
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -38,6 +39,18 @@ inline double require_positive(std::string_view owner, std::string_view name, do
 }
 inline double require_nonnegative(std::string_view owner, std::string_view name, double v) {
   if (!(std::isfinite(v) && v >= 0)) throw invalid_parameter(owner, name, v, "finite and >= 0");
+  return v;
+}
+/// A coefficient that divides displacements (κ, f in ξ/(fκ)): a subnormal one overflows the
+/// quotient for ordinary ξ, so it must be a normal double (>= 2.2e-308) or, where allowed, 0.
+inline double require_normal_positive(std::string_view owner, std::string_view name, double v) {
+  if (!(std::isfinite(v) && v >= std::numeric_limits<double>::min()))
+    throw invalid_parameter(owner, name, v, "finite and >= 2.2e-308 (a normal double > 0)");
+  return v;
+}
+inline double require_zero_or_normal(std::string_view owner, std::string_view name, double v) {
+  if (!(v == 0 || (std::isfinite(v) && v >= std::numeric_limits<double>::min())))
+    throw invalid_parameter(owner, name, v, "0 or finite and >= 2.2e-308 (a normal double)");
   return v;
 }
 }  // namespace detail

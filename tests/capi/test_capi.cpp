@@ -328,9 +328,13 @@ TEST_CASE("capi bad input", "[capi][bad-input]") {
 
   elfric_engine* engine = nullptr;
   CHECK(elfric_engine_create(law, -0.1, 1, nullptr, &engine) == ELFRIC_INVALID_ARGUMENT);
-  CHECK(std::string(elfric_last_error()) == "tangential law: friction coefficient f = -0.1, but must be finite and >= 0");
+  CHECK(std::string(elfric_last_error()) ==
+        "tangential law: friction coefficient f = -0.1, but must be 0 or finite and >= 2.2e-308 (a normal double)");
   CHECK(elfric_engine_create(law, 0.3, 0.0, nullptr, &engine) == ELFRIC_INVALID_ARGUMENT);
-  CHECK(std::string(elfric_last_error()) == "tangential law: kappa = 0, but must be finite and > 0");
+  CHECK(std::string(elfric_last_error()) ==
+        "tangential law: kappa = 0, but must be finite and >= 2.2e-308 (a normal double > 0)");
+  CHECK(elfric_engine_create(law, 0.3, 1e-320, nullptr, &engine) == ELFRIC_INVALID_ARGUMENT);
+  CHECK_THAT(elfric_last_error(), Catch::Contains("kappa = 1e-320"));
   const elfric_engine_options bad_merge{-1, 1};
   CHECK(elfric_engine_create(law, 0.3, 1, &bad_merge, &engine) == ELFRIC_INVALID_ARGUMENT);
   CHECK(engine == nullptr);

@@ -136,3 +136,12 @@ TEST_CASE("refused displacement steps", "[engine][items]") {
   CHECK(st.tangential_force == fx);
   CHECK(st.lambda == 0.5);
 }
+
+TEST_CASE("subnormal f or kappa refused", "[engine][items]") {
+  // Issue 18, item 5, in the library (the CLI, C API and Python inherit it): κ or f below the
+  // smallest normal double makes ξ/(fκ) overflow and F_x NaN, so the engine refuses them.
+  CHECK_THROWS_AS(tangential_law(law, f, 1e-320), invalid_parameter);
+  CHECK_THROWS_AS(tangential_law(law, 1e-320, kappa), invalid_parameter);
+  CHECK_NOTHROW(tangential_law(law, 0.0, kappa));
+  CHECK_NOTHROW(tangential_law(law, f, std::numeric_limits<double>::min()));
+}
