@@ -5,6 +5,7 @@
 #include <numbers>
 #include <string_view>
 
+#include <elfric/laws/detail/numerics.hpp>
 #include <elfric/laws/errors.hpp>
 #include <elfric/laws/normal_law.hpp>
 
@@ -74,15 +75,21 @@ class cylinder_law {
   /// Approach of the surface point x = 0 relative to the axis point at depth d, both
   /// bodies (docs/closed_forms.md §3b summed with 1/E* = Σ(1 − νᵢ²)/Eᵢ, χ = Σ νᵢ(1 + νᵢ)/Eᵢ):
   ///   ζ = (2P/π)[asinh(d/a)/E* − χ (d/a)/(√(1 + d²/a²) + d/a)].
+  /// For a > d (u = d/a < 1) as (2/π)(P/a) d [asinh(u)/(u E*) − χ/(√(1 + u²) + u)]: P itself
+  /// overflows for a > 1e154, where ζ ≈ P d/a is still finite.
   template <class T>
   [[nodiscard]] T reference_approach(T a, T depth, T lateral_compliance) const noexcept {
-    using std::log, std::sqrt;
+    using std::sqrt;
     if (!(a > 0)) return T(0);
     const T u = depth / a;
-    const T root = sqrt(T(1) + u * u);
-    const T asinh_u = log(u + root);  // u > 0: no cancellation
-    return T(2) * force(a) / T(std::numbers::pi) *
-           (asinh_u / T(modulus_) - lateral_compliance * (u / (root + u)));
+    if (!(u < T(1))) {
+      const T ratio = T(1) / (sqrt(T(1) + T(1) / (u * u)) + T(1));  // u/(√(1 + u²) + u)
+      return T(2) * force(a) / T(std::numbers::pi) *
+             (detail::asinh_nonnegative(u) / T(modulus_) - lateral_compliance * ratio);
+    }
+    const T asinh_over_u = u > T(0) ? T(detail::asinh_nonnegative(u) / u) : T(1);
+    const T bracket = asinh_over_u / T(modulus_) - lateral_compliance / (sqrt(T(1) + u * u) + u);
+    return T(2 * force_coef_) * a / T(std::numbers::pi) * depth * bracket;
   }
 
  private:

@@ -36,25 +36,19 @@ class piecewise_linear_slope {
   [[nodiscard]] double flat_half_width() const noexcept { return d_->flat; }
 
   /// ∫_0^a s h'(s)/√(a² − s²) ds, per segment with ∫s/√ = −√(a² − s²), ∫s²/√ = (a²/2)asin(s/a) − (s/2)√(a² − s²).
+  /// The segment that ends at a is written h' = h'(sₖ) + β(s − sₖ), where (s = a cos φ, θ = acos(sₖ/a))
+  /// ∫_{sₖ}^{a} s(s − sₖ)/√(a² − s²) ds = (a²/4)(2θ − sin 2θ) > 0 (the load of the plane rounded
+  /// punch, Ciavarella, Hills & Monno 1998, Proc. IMechE C 212:319; docs/closed_forms.md §2a): a
+  /// sum of positive terms (the form above cancels to O(θ³) of its O(θ) terms as a → sₖ, just
+  /// past a knot).
   template <class T>
   [[nodiscard]] T moment(T a) const noexcept {
-    using std::atan2, std::sqrt;
-    const auto& d = *d_;
-    T sum = T(0);
-    auto c = [&](T s) { return sqrt((a - s) * (a + s)); };
-    for (std::size_t k = 0; k + 1 < d.x.size(); ++k) {
-      const T lo = T(d.x[k]);
-      if (!(lo < a)) break;
-      const bool last = k + 2 == d.x.size();
-      const T hi = (last || !(T(d.x[k + 1]) < a)) ? a : T(d.x[k + 1]);
-      const T beta = T((d.v[k + 1] - d.v[k]) / (d.x[k + 1] - d.x[k]));
-      const T alpha = T(d.v[k]) - beta * lo;
-      const T c_lo = c(lo), c_hi = c(hi);
-      // asin(hi/a) − asin(lo/a) from the sine and cosine of the difference: no cancellation
-      const T d_asin = atan2(hi * c_lo - lo * c_hi, c_hi * c_lo + hi * lo);
-      sum += alpha * (c_lo - c_hi) + beta * (a * a / T(2) * d_asin - (hi * c_hi - lo * c_lo) / T(2));
-    }
-    return sum;
+    return moment_at(a, T(a - T(d_->flat)));
+  }
+  /// The moment at a = flat + t, from the excess t itself: t below ulp(flat) keeps its digits.
+  template <class T>
+  [[nodiscard]] T moment_of_excess(T t) const noexcept {
+    return moment_at(T(T(d_->flat) + t), t);
   }
   /// ∫_0^λ (∫_0^a s h'(s)/√(a² − s²) ds) da = ∫_0^λ s h'(s) acosh(λ/s) ds (order swapped), per
   /// segment with ∫s·acosh = (s²/2)acosh − (λ/2)√(λ² − s²) and
@@ -114,22 +108,88 @@ class piecewise_linear_slope {
   /// d/da of the moment: h'(0) + a ∫_0^{π/2} h''(a sin φ) dφ = h'(0) + a Σ βₖ [asin(·/a)]ₖ.
   template <class T>
   [[nodiscard]] T moment_derivative(T a) const noexcept {
-    using std::atan2, std::sqrt;
-    const auto& d = *d_;
-    T sum = T(0);
-    for (std::size_t k = 0; k + 1 < d.x.size(); ++k) {
-      const T lo = T(d.x[k]);
-      if (!(lo < a)) break;
-      const bool last = k + 2 == d.x.size();
-      const T beta = T((d.v[k + 1] - d.v[k]) / (d.x[k + 1] - d.x[k]));
-      const T hi = (last || !(T(d.x[k + 1]) < a)) ? a : T(d.x[k + 1]);
-      const T c_lo = sqrt((a - lo) * (a + lo)), c_hi = sqrt((a - hi) * (a + hi));
-      sum += beta * atan2(hi * c_lo - lo * c_hi, c_hi * c_lo + hi * lo);
-    }
-    return T(d.v[0]) + a * sum;
+    return moment_derivative_at(a, T(a - T(d_->flat)));
+  }
+  template <class T>
+  [[nodiscard]] T moment_derivative_of_excess(T t) const noexcept {
+    return moment_derivative_at(T(T(d_->flat) + t), t);
   }
 
  private:
+  /// a − xₖ as (flat − xₖ) + t with t = a − flat exact: the knot at the end of the flat part is
+  /// resolved to the digits of t, not to ulp(flat). In units of `unit`.
+  template <class T>
+  T gap(std::size_t k, T t, T unit) const noexcept {
+    return T(T(T(d_->flat) - T(d_->x[k])) + t) / unit;
+  }
+  /// One segment [lo, hi] of h' under the contact, lengths in units of `unit` (a power of two, so
+  /// that a² and (a − s)(a + s) do not overflow for a > 1e154): c = √(a² − s²) at its ends (0 at
+  /// hi = a when to_a) and β = h'' on it, in 1/unit.
+  template <class T>
+  struct segment {
+    std::size_t k;
+    T lo, hi, c_lo, c_hi, beta;
+    bool to_a;
+  };
+  /// Calls visit(segment) for every segment with xₖ < a, given t = a − flat; returns the unit.
+  template <class T, class Visit>
+  T for_each_segment(T a, T t, Visit visit) const noexcept {
+    using std::sqrt;
+    const auto& d = *d_;
+    const T unit = length_unit(a), au = a / unit;
+    for (std::size_t k = 0; k + 1 < d.x.size(); ++k) {
+      const T gap_lo = gap(k, t, unit);
+      if (!(gap_lo > 0)) break;
+      const T gap_hi = k + 2 == d.x.size() ? T(0) : gap(k + 1, t, unit);
+      const bool to_a = !(gap_hi > 0);
+      const T lo = T(d.x[k]) / unit, hi = to_a ? au : T(d.x[k + 1]) / unit;
+      const T beta = T((d.v[k + 1] - d.v[k]) / (d.x[k + 1] - d.x[k])) * unit;
+      visit(segment<T>{k, lo, hi, sqrt(gap_lo * (au + lo)), to_a ? T(0) : T(sqrt(gap_hi * (au + hi))), beta, to_a});
+    }
+    return unit;
+  }
+  /// asin(hi/a) − asin(lo/a) from the sine and cosine of the difference: no cancellation.
+  template <class T>
+  static T asin_difference(const segment<T>& g) noexcept {
+    using std::atan2;
+    return atan2(g.hi * g.c_lo - g.lo * g.c_hi, g.c_hi * g.c_lo + g.hi * g.lo);
+  }
+  /// moment(a) with t = a − flat given.
+  template <class T>
+  T moment_at(T a, T t) const noexcept {
+    using std::atan2;
+    if (!(a < std::numeric_limits<T>::infinity())) return a;  // +inf (inf − inf in the segment sums)
+    const auto& d = *d_;
+    const T au = a / length_unit(a);
+    T first = T(0), second = T(0);  // the parts of degree 1 and 2 in the lengths, in units of `unit`
+    const T unit = for_each_segment(a, t, [&](const segment<T>& g) {
+      const T v = T(d.v[g.k]);
+      if (g.to_a) {
+        first += v * g.c_lo;
+        second += g.beta * au * au / T(4) * detail::x_minus_sin(T(2) * atan2(g.c_lo, g.lo));
+        return;
+      }
+      first += (v - g.beta * g.lo) * (g.c_lo - g.c_hi);
+      second += g.beta * (au * au / T(2) * asin_difference(g) - (g.hi * g.c_hi - g.lo * g.c_lo) / T(2));
+    });
+    return unit * (first + second);
+  }
+  /// moment_derivative(a) with t = a − flat given.
+  template <class T>
+  T moment_derivative_at(T a, T t) const noexcept {
+    if (!(a < std::numeric_limits<T>::infinity())) return a;  // +inf (inf − inf in the segment sums)
+    T sum = T(0);
+    const T unit = for_each_segment(a, t, [&](const segment<T>& g) { sum += g.beta * asin_difference(g); });
+    return T(d_->v[0]) + a / unit * sum;
+  }
+  /// 1 for a <= 2^500 (the formulas unchanged), else the power of two 2^⌊log₂ a⌋: dividing every
+  /// length by it is exact and keeps squares of lengths finite.
+  template <class T>
+  static T length_unit(T a) noexcept {
+    const double ad = static_cast<double>(a);
+    if (!(ad > 0x1p500) || !std::isfinite(ad)) return T(1);
+    return T(std::ldexp(1.0, std::ilogb(ad)));
+  }
   struct data {
     std::vector<double> x, v;
     double flat;
@@ -254,6 +314,20 @@ class basic_half_plane_law {
   template <class T>
   [[nodiscard]] T contact_radius(T a) const noexcept {
     return a > T(profile_.flat_half_width()) ? a : T(0);
+  }
+  /// P and dP/da at a = flat + t from the excess t (the profile's exact moments in t): t below
+  /// ulp(flat) keeps its digits, for with_reference_depth, which solves for t.
+  template <class T>
+  [[nodiscard]] T force_of_excess(T t) const noexcept
+    requires requires(const Profile& p) { p.moment_of_excess(t); }
+  {
+    return t > T(0) ? T(T(modulus_) * profile_.moment_of_excess(t)) : T(0);
+  }
+  template <class T>
+  [[nodiscard]] T stiffness_of_excess(T t) const noexcept
+    requires requires(const Profile& p) { p.moment_derivative_of_excess(t); }
+  {
+    return t > T(0) ? T(T(modulus_) * profile_.moment_derivative_of_excess(t)) : T(0);
   }
   [[nodiscard]] double pressure(double x, double a) const noexcept {
     x = std::abs(x);

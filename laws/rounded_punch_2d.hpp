@@ -45,17 +45,25 @@ class rounded_punch_2d_law {
 
   template <class T>
   [[nodiscard]] T force(T a) const noexcept {
-    if (!(a > T(b_))) return T(0);
-    return T(modulus_ / (4 * r_)) * (a * a) * detail::x_minus_sin(T(2) * psi(a));
+    return a > T(b_) ? force_at(a, T(a - T(b_))) : T(0);
   }
   template <class T>
   [[nodiscard]] T stiffness(T a) const noexcept {
-    if (!(a > T(b_))) return T(0);
-    return T(modulus_ / r_) * a * psi(a);
+    return a > T(b_) ? stiffness_at(a, T(a - T(b_))) : T(0);
   }
   template <class T>
   [[nodiscard]] T contact_radius(T a) const noexcept {
     return a > T(b_) ? a : T(0);
+  }
+  /// P and dP/da at a = b + t from the excess t itself, so that t below ulp(b) keeps its digits
+  /// (with_reference_depth solves for t: its smallest approaches have a − b < ulp(b)).
+  template <class T>
+  [[nodiscard]] T force_of_excess(T t) const noexcept {
+    return t > T(0) ? force_at(T(T(b_) + t), t) : T(0);
+  }
+  template <class T>
+  [[nodiscard]] T stiffness_of_excess(T t) const noexcept {
+    return t > T(0) ? stiffness_at(T(T(b_) + t), t) : T(0);
   }
   [[nodiscard]] double pressure(double x, double a) const noexcept {
     x = std::abs(x);
@@ -117,10 +125,20 @@ class rounded_punch_2d_law {
   }
 
  private:
+  /// ψ = arccos(b/a) from the excess t = a − b: atan2(√(t(2b + t)), b).
   template <class T>
-  T psi(T a) const noexcept {
+  T psi_of_excess(T t) const noexcept {
     using std::atan2, std::sqrt;
-    return atan2(sqrt((a - T(b_)) * (a + T(b_))), T(b_));
+    return atan2(sqrt(t * (T(2 * b_) + t)), T(b_));
+  }
+  /// P and dP/da at a = b + t, t > 0 given with its own digits.
+  template <class T>
+  T force_at(T a, T t) const noexcept {
+    return T(modulus_ / (4 * r_)) * (a * a) * detail::x_minus_sin(T(2) * psi_of_excess(t));
+  }
+  template <class T>
+  T stiffness_at(T a, T t) const noexcept {
+    return T(modulus_ / r_) * a * psi_of_excess(t);
   }
   /// p = (1/π)∫_{max(x,b)}^{a} P'(t)/√(t² − x²) dt, P' = E* t ψ(t)/R: for x < b in
   /// t = b + w² (ψ ~ √(t − b) becomes smooth), for x >= b in t = x + w². The other factor

@@ -4,8 +4,10 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <type_traits>
 
 #include <boost/math/quadrature/gauss.hpp>
+#include <boost/math/special_functions/next.hpp>
 #include <boost/math/tools/roots.hpp>
 
 namespace elfric::detail {
@@ -42,6 +44,25 @@ T x_minus_sin(T x) noexcept {
     u *= x2 / T((2 * k + 2) * (2 * k + 3));
   }
   return sum;
+}
+
+/// asinh(u) = ln(u + √(u² + 1)) (Abramowitz & Stegun 1964, Handbook of Mathematical Functions, eq. 4.6.20)
+/// for u >= 0 in any scalar: log u + log(1 + √(1 + 1/u²)) above 1 (u² would overflow
+/// for u > 1e154), log1p(u + u²/(1 + √(1 + u²))) below (log(u + √(1 + u²)) loses the digits of u
+/// to the rounding of 1 + u: 1e-10 relative at u = 1e-6).
+template <class T>
+T asinh_nonnegative(T u) noexcept {
+  using std::log, std::log1p, std::sqrt;
+  if (u > T(1)) return log(u) + log(T(1) + sqrt(T(1) + T(1) / (u * u)));
+  return log1p(u + u * u / (T(1) + sqrt(T(1) + u * u)));
+}
+
+/// u/√(1 + u²) for u >= 0 without overflow of u².
+template <class T>
+T over_hypot_one(T u) noexcept {
+  using std::sqrt;
+  if (u > T(1)) return T(1) / sqrt(T(1) + T(1) / (u * u));
+  return u / sqrt(T(1) + u * u);
 }
 
 /// s1^m − s2^m for s1 >= s2 >= 0 without cancellation: −s1^m expm1(m log1p(−(s1 − s2)/s1)).
@@ -91,17 +112,60 @@ double force_difference_by_stiffness(const Law& law, double z1, double z2) noexc
   return sign * graded_gauss([&](double s) { return law.stiffness(s); }, lo, hi);
 }
 
+/// The neighbouring representable values of x (inside a bracket, so never inf).
+template <class T>
+T next_up(T x) noexcept {
+  if constexpr (std::is_floating_point_v<T>) return std::nextafter(x, std::numeric_limits<T>::infinity());
+  else return boost::math::float_next(x);
+}
+template <class T>
+T next_down(T x) noexcept {
+  if constexpr (std::is_floating_point_v<T>) return std::nextafter(x, -std::numeric_limits<T>::infinity());
+  else return boost::math::float_prior(x);
+}
+
+/// From x, a few ulps from the root of an increasing f in [lo, hi], the first representable
+/// value with f >= 0 (at most 8 steps either way), or the one before it if |f| is smaller
+/// there. TOMS 748 stops on an interval of ~4 ulps, and where F rises steeply in relative
+/// terms (F ∝ (a − b)^{3/2} just past a flat part at a = b) its midpoint misses the doubles
+/// either side of the root; after the walk f changes sign between x and a neighbour.
+template <class T, class F>
+T snap_to_sign_change(F f, T x, T lo, T hi) noexcept {
+  using std::abs;
+  T fx = f(x);
+  for (int k = 0; k < 8 && fx < T(0) && x < hi; ++k) {
+    x = next_up(x);
+    fx = f(x);
+  }
+  for (int k = 0; k < 8 && x > lo; ++k) {
+    const T below = next_down(x), f_below = f(below);
+    if (f_below < T(0)) return abs(f_below) < abs(fx) ? below : x;
+    x = below;
+    fx = f_below;
+  }
+  return x;
+}
+
 /// A root of f on [lo, hi] (f(lo) <= 0 <= f(hi)) by TOMS 748 to the full precision of T.
+/// f is divided by max(|f(lo)|, |f(hi)|) first: the interpolation multiplies and divides
+/// differences of f values, which overflow to inf/inf = NaN abscissae for |f| ~ 1e160 and
+/// above (a force of 1e206 as the target) and underflow for |f| ~ 1e-160 and below.
 template <class T, class F>
 T bracketed_root(F f, T lo, T hi) noexcept {
+  using std::abs;
   std::uintmax_t iters = 300;
+  const T f_lo = f(lo), f_hi = f(hi);
+  const T scale = abs(f_lo) > abs(f_hi) ? T(abs(f_lo)) : T(abs(f_hi));
+  const bool scaled = scale > T(0) && scale <= std::numeric_limits<T>::max();
+  const T unit = scaled ? scale : T(1);
   try {
-    const auto r = boost::math::tools::toms748_solve(
-        f, lo, hi, boost::math::tools::eps_tolerance<T>(std::numeric_limits<T>::digits), iters);
-    return (r.first + r.second) / T(2);
+    const auto r = boost::math::tools::toms748_solve([&](T x) { return T(f(x) / unit); }, lo, hi, T(f_lo / unit),
+                                                     T(f_hi / unit),
+                                                     boost::math::tools::eps_tolerance<T>(std::numeric_limits<T>::digits),
+                                                     iters);
+    return snap_to_sign_change<T>(f, (r.first + r.second) / T(2), lo, hi);
   } catch (...) {  // no sign change after rounding: the nearer end
-    using std::abs;
-    return abs(f(lo)) < abs(f(hi)) ? lo : hi;
+    return abs(f_lo) < abs(f_hi) ? lo : hi;
   }
 }
 

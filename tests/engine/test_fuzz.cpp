@@ -99,12 +99,11 @@ void fuzz(const Law& law, double lambda0, std::mt19937_64& rng) {
 
 }  // namespace
 
-// The laws whose own functions survive the adversarial inputs. Left out until their law-level
-// bugs (issue 18, item 8: tiny-force inverses, owned by laws/) are mended: winkler and brush
-// (approach(1e-310) throws from Boost inside a noexcept function: std::terminate),
-// rounded_punch_2d and the three with_reference_depth laws (hang in their quadratures).
-using fuzzed_laws = std::tuple<hertz_law, power_law, cone_law, flat_punch_law, rounded_punch_law, cylinder_law,
-                               half_plane_law, tabulated_law>;
+// Every registered law (tests/law_samples.hpp): its own functions must survive the adversarial
+// inputs too. Winkler, brush, rounded-punch-2d and the reference-depth laws used to abort here
+// (issue 18, item 8: inverses whose TOMS 748 over- or underflowed on extreme forces, a(ζ) lost
+// below ulp(a₀), ζ(a) integrated without end at a = inf); mended in laws/.
+using fuzzed_laws = elfric::test::all_laws;
 
 TEMPLATE_LIST_TEST_CASE("exception fuzz", "[engine][fuzz]", fuzzed_laws) {
   using L = TestType;

@@ -78,10 +78,7 @@ void sweep_law() {
 }
 }  // namespace
 
-// The laws that pass the whole sweep. Not yet here (issue 18, open): rounded-punch,
-// rounded-punch-2d, half-plane, winkler and brush (the inverse returns NaN for F above
-// ~1e185 ... 1e229), and the three reference-depth laws (cylinder with d: wrong a(ζ) near
-// ζ = 2e7; rounded-punch-2d and half-plane with d: wrong at ζ <= 1e-24).
-using swept_laws = std::tuple<hertz_law, power_law, cone_law, flat_punch_law, cylinder_law, tabulated_law>;
+// Every registered law (tests/law_samples.hpp), so that a new law is swept as soon as it is registered.
+using swept_laws = test::all_laws;
 
 TEMPLATE_LIST_TEST_CASE("law sweep over 600 decades", "[laws][sweep]", swept_laws) { sweep_law<TestType>(); }
