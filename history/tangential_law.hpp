@@ -96,7 +96,7 @@ class tangential_law {
   /// Force control to (F_z1, F_x1): λ1 from the inverse law, then the ξ1 at which the
   /// straight segment ends with F_x1 (unique while |F_x1| < f F_z1). For 2D laws the
   /// segment is straight in the law's own parameter and ξ is not defined.
-  /// Throws model_error at or beyond sliding, invalid_parameter for non-finite input.
+  /// Throws model_error at or beyond sliding or when the ξ it needs overflows, invalid_parameter for non-finite input.
   template <class S>
   step_result step_force(contact_state<S>& st, double normal_force, double tangential_force) const {
     if (!std::isfinite(normal_force) || normal_force < 0)
@@ -121,8 +121,14 @@ class tangential_law {
     // From apart (a stored ζ0 < 0) only the part of the segment beyond ζ = 0 moves the contact
     // (in_contact_part): the segment's own Δξ is larger, so that a displacement replay agrees.
     const bool from_apart = st.bands.empty() && st.lambda < 0;
-    const double segment_dxi = from_apart ? dxi * ((lambda1 - st.lambda) / lambda1) : dxi;
-    return advance(st, lambda1, st.xi + segment_dxi, dxi);
+    const double segment_dxi = from_apart && dxi != 0 ? dxi * ((lambda1 - st.lambda) / lambda1) : dxi;
+    const double xi1 = st.xi + segment_dxi;
+    // From far apart (ζ0 = -1e300) the segment's Δξ can exceed any double: refuse, state unchanged.
+    if (!std::isfinite(xi1))
+      throw model_error(fmt::format("force control: the segment from zeta = {}, xi = {} to Fz = {}, Fx = {} needs a "
+                                    "displacement xi beyond the range of double",
+                                    st.lambda, st.xi, normal_force, tangential_force));
+    return advance(st, lambda1, xi1, dxi);
   }
 
   /// Proportional loading dF_x = tanβ dF_z from the current state to F_z1 (the paper's

@@ -145,3 +145,16 @@ TEST_CASE("subnormal f or kappa refused", "[engine][items]") {
   CHECK_NOTHROW(tangential_law(law, 0.0, kappa));
   CHECK_NOTHROW(tangential_law(law, f, std::numeric_limits<double>::min()));
 }
+
+TEST_CASE("force control from far apart", "[engine][items]") {
+  // From ζ0 = −1e300 to a tiny F_z only the last 1e-500 of the segment is in contact, so the
+  // segment's ξ that gives F_x exceeds any double (a fuzz seed found ξ = inf): refused, state kept.
+  const tangential_law engine(law, f, kappa);
+  dynamic_state st;
+  engine.step_normal(st, -1e300);
+  CHECK_THROWS_AS(engine.step_force(st, 1e-300, 0.5 * f * 1e-300), model_error);
+  CHECK(st.lambda == -1e300);
+  CHECK(st.xi == 0);
+  engine.step_force(st, 1e-300, 0.0);  // no tangential force: Δξ = 0, accepted
+  CHECK(std::isfinite(st.xi));
+}

@@ -59,23 +59,26 @@ void fuzz(const Law& law, double lambda0, std::mt19937_64& rng) {
   contact_state<S> st;
   for (int i = 0; i < 300; ++i) {
     const double z = value(zetas, lambda0), x = value(xis, xi0), fz = value(fzs, p0), fx = value(fxs, f * p0);
-    INFO("inputs zeta = " << z << ", xi = " << x << ", Fz = " << fz << ", Fx = " << fx);
+    INFO("step " << i << ", inputs zeta = " << z << ", xi = " << x << ", Fz = " << fz << ", Fx = " << fx);
+    INFO("state before: lambda = " << st.lambda << ", xi = " << st.xi << ", Fx = " << st.tangential_force);
     const contact_state<S> before = st;
     bool threw = false;
+    const char* call = "step_force";
     switch (rng() % 6) {
-      case 0: threw = only_documented([&] { engine.step_force(st, fz, fx); }, "step_force"); break;
-      case 1: threw = only_documented([&] { engine.step_proportional(st, fz, unit(rng)); }, "step_proportional"); break;
+      case 0: threw = only_documented([&] { engine.step_force(st, fz, fx); }, call); break;
+      case 1: call = "step_proportional"; threw = only_documented([&] { engine.step_proportional(st, fz, unit(rng)); }, call); break;
       default:
         if constexpr (Law::has_finite_approach) {
           switch (rng() % 3) {
-            case 0: threw = only_documented([&] { engine.step(st, z, x); }, "step"); break;
-            case 1: threw = only_documented([&] { engine.step_normal(st, z); }, "step_normal"); break;
-            default: threw = only_documented([&] { engine.step_tangential(st, x); }, "step_tangential"); break;
+            case 0: call = "step"; threw = only_documented([&] { engine.step(st, z, x); }, call); break;
+            case 1: call = "step_normal"; threw = only_documented([&] { engine.step_normal(st, z); }, call); break;
+            default: call = "step_tangential"; threw = only_documented([&] { engine.step_tangential(st, x); }, call); break;
           }
         } else {
-          threw = only_documented([&] { engine.step_force(st, fz, fx); }, "step_force");
+          threw = only_documented([&] { engine.step_force(st, fz, fx); }, call);
         }
     }
+    INFO("call " << call << (threw ? " (refused)" : " (accepted)"));
     if (threw) {  // a refused step leaves the state alone
       REQUIRE(st.lambda == before.lambda);
       REQUIRE(st.tangential_force == before.tangential_force);
@@ -107,7 +110,7 @@ using fuzzed_laws = elfric::test::all_laws;
 
 TEMPLATE_LIST_TEST_CASE("exception fuzz", "[engine][fuzz]", fuzzed_laws) {
   using L = TestType;
-  std::mt19937_64 rng(2024);
+  std::mt19937_64 rng(2024 + Catch::rngSeed());  // ctest: seed 0; a longer campaign: --rng-seed N
   for (const L& law : elfric::test::law_samples<L>::make()) {
     const auto lambdas = elfric::test::sample_lambdas(law);
     const double lambda0 = lambdas[lambdas.size() / 2];
