@@ -76,7 +76,8 @@ TEST_CASE("material: bad E or nu", "[bad-input][materials]") {  // E <= 0, nu ou
                "contact pair: kappa = 0, but must be finite and > 0", "kappa");
 }
 
-TEST_CASE("registry: unknown law, unknown/missing/malformed parameter", "[bad-input][registry]") {
+TEST_CASE("registry: unknown law or parameter", "[bad-input][registry]") {
+  // registry: unknown law, unknown/missing/malformed parameter
   using params = std::map<std::string, std::string>;
   CHECK_THROWS_MATCHES(make_law("nope", params{}, 1.0), input_error,
                        Catch::Matchers::Message("--law = 'nope' is not a known law (see elfric laws)"));

@@ -11,8 +11,8 @@
 
 using namespace elfric;
 
-TEMPLATE_LIST_TEST_CASE("Every law runs through the engine and satisfies Coulomb's conditions", "[history][laws][all]",
-                        elfric::test::all_laws) {
+TEMPLATE_LIST_TEST_CASE("Every law through the engine", "[history][laws][all]", elfric::test::all_laws) {
+  // Every law runs through the engine and satisfies Coulomb's conditions
   using L = TestType;
   const double f = 0.3;
   for (const L& law : elfric::test::law_samples<L>::make()) {

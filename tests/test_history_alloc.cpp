@@ -48,7 +48,8 @@ TEST_CASE("Fixed-capacity steps never allocate", "[history][alloc]") {
   CHECK(allocations_over_path(power_law(1.0, 1.0, 1.5), b, 20) == 0);
 }
 
-TEST_CASE("Dynamic steps do not allocate once the stack has grown", "[history][alloc]") {
+TEST_CASE("Dynamic steps allocate only to grow", "[history][alloc]") {
+  // Dynamic steps do not allocate once the stack has grown
   dynamic_state st;
   CHECK(allocations_over_path(hertz_law(1.0, 1.0), st, 20) == 0);
 }

@@ -20,7 +20,8 @@ const hertz_law law(1.0, 1.0);
 const double kappa = 1.5;
 }  // namespace
 
-TEST_CASE("Micro-slip: xi/(f kappa zeta) = 1e-14 gives the stick stiffness", "[history][extremes]") {
+TEST_CASE("Micro-slip stick stiffness", "[history][extremes]") {
+  // Micro-slip: xi/(f kappa zeta) = 1e-14 gives the stick stiffness
   const double f = 0.3, zeta = 0.7;
   const tangential_law engine(law, f, kappa);
   dynamic_state st;
@@ -76,7 +77,8 @@ TEST_CASE("The onset of gross slip (zeta* -> 0)", "[history][extremes]") {
   CHECK(engine.stiffness(st).dfx_dxi_forward == 0);
 }
 
-TEST_CASE("1e7 segments of a cyclic path: no drift, bounded memory", "[history][extremes][long]") {
+TEST_CASE("1e7 segments of a cyclic path", "[history][extremes][long]") {
+  // 1e7 segments of a cyclic path: no drift, bounded memory
   const double f = 0.3;
   const tangential_law engine(law, f, kappa, history_options{0, false});
   dynamic_state st;
@@ -100,7 +102,8 @@ TEST_CASE("1e7 segments of a cyclic path: no drift, bounded memory", "[history][
   CHECK_THAT(st.xi, WithinAbs(reference.xi, 1e-15));
 }
 
-TEST_CASE("The fixed-capacity error budget bounds the difference from the exact mode", "[history][merge]") {
+TEST_CASE("Fixed-capacity error budget", "[history][merge]") {
+  // The fixed-capacity error budget bounds the difference from the exact mode
   const double f = 0.3;
   const power_law cone_like(1.0, 1.0, 1.3);
   const tangential_law exact(cone_like, f, kappa);
@@ -128,7 +131,8 @@ TEST_CASE("The fixed-capacity error budget bounds the difference from the exact 
   CHECK(largest_bound > 0);  // the capacity was reached, so the bound was exercised
 }
 
-TEST_CASE("Separation to negative zeta, then contact again, starts from a virgin memory", "[history][extremes]") {
+TEST_CASE("Separation then virgin re-contact", "[history][extremes]") {
+  // Separation to negative zeta, then contact again, starts from a virgin memory
   const tangential_law engine(law, 0.3, kappa);
   dynamic_state apart, fresh;
   engine.step(apart, 0.5, 0.1);

@@ -17,8 +17,8 @@ using namespace elfric;
 using Catch::Matchers::WithinAbs;
 using Catch::Matchers::WithinRel;
 
-TEST_CASE("2D Cattaneo for the cylinder: c/a = sqrt(1 - Q/(fP)), force control in the half-width",
-          "[history][laws][cylinder]") {
+TEST_CASE("2D Cattaneo for the cylinder", "[history][laws][cylinder]") {
+  // 2D Cattaneo for the cylinder: c/a = sqrt(1 - Q/(fP)), force control in the half-width
   const cylinder_law law(1.0, 1.0);
   const double f = 0.4, p = law.force(0.3);
   const tangential_law engine(law, f, 1.0);  // κ plays no part in 2D force control
@@ -39,7 +39,8 @@ TEST_CASE("2D Cattaneo for the cylinder: c/a = sqrt(1 - Q/(fP)), force control i
   }
 }
 
-TEST_CASE("2D rounded punch: the stick half-width tends to the flat b as Q -> fP", "[history][laws][punch]") {
+TEST_CASE("2D rounded punch stick half-width", "[history][laws][punch]") {
+  // 2D rounded punch: the stick half-width tends to the flat b as Q -> fP
   const double b = 5, r = 80;
   const rounded_punch_2d_law law(1000.0, b, r);
   const double f = 0.5, p = law.force(6.2);
@@ -59,7 +60,8 @@ TEST_CASE("2D rounded punch: the stick half-width tends to the flat b as Q -> fP
   CHECK(previous - b < 1e-2 * b);
 }
 
-TEST_CASE("Winkler: the engine's traction equals the direct local Coulomb computation", "[history][laws][winkler]") {
+TEST_CASE("Winkler engine traction", "[history][laws][winkler]") {
+  // Winkler: the engine's traction equals the direct local Coulomb computation
   const double kz = 3.0, kx = 2.0, f = 0.3, zeta = 0.02, radius = 1.0;
   const winkler_law law(local_profile::paraboloid("winkler", radius), kz, kx);
   const tangential_law engine(law, f, law.compliance_ratio());
@@ -77,8 +79,8 @@ TEST_CASE("Winkler: the engine's traction equals the direct local Coulomb comput
   }
 }
 
-TEST_CASE("A tabulated Hertz curve reproduces the Hertz Mindlin loop to its interpolation error",
-          "[history][laws][tabulated]") {
+TEST_CASE("Tabulated Hertz Mindlin loop", "[history][laws][tabulated]") {
+  // A tabulated Hertz curve reproduces the Hertz Mindlin loop to its interpolation error
   const hertz_law hertz(1.0, 1.0);
   std::vector<double> zs, fs;
   for (int i = 0; i <= 400; ++i) {

@@ -45,7 +45,8 @@ double mindlin_energy(double q) {  // one cycle ±Q*, q = Q*/(fP)
 }
 }  // namespace
 
-TEST_CASE("Mindlin loading: Q(xi), stick radius, inverse xi(Q)", "[history][mindlin]") {
+TEST_CASE("Mindlin loading and inverse", "[history][mindlin]") {
+  // Mindlin loading: Q(xi), stick radius, inverse xi(Q)
   const tangential_law engine(sphere, f, kappa);
   const double fp = f * sphere.force(zeta);
   for (double q : {1e-6, 0.01, 0.2, 0.5, 0.9, 0.999}) {
@@ -82,7 +83,8 @@ TEST_CASE("Mindlin unloading and reloading branches", "[history][mindlin]") {
   }
 }
 
-TEST_CASE("Mindlin cyclic energy, and its small-amplitude limit", "[history][mindlin][energy]") {
+TEST_CASE("Mindlin cyclic energy", "[history][mindlin][energy]") {
+  // Mindlin cyclic energy, and its small-amplitude limit
   CHECK_THAT(energy_bracket(0.1 - 1e-12), WithinRel(energy_bracket(0.1 + 1e-12), 1e-9));  // series = closed form
   const tangential_law engine(sphere, f, kappa);
   for (double q : {1e-3, 0.05, 0.3, 0.8, 0.99}) {
@@ -109,7 +111,8 @@ TEST_CASE("Mindlin cyclic energy, and its small-amplitude limit", "[history][min
   CHECK_THAT(st.dissipation - before, WithinRel(small, 3 * q));
 }
 
-TEST_CASE("The paper's example: zeta* = 0.8 and eqs. (17)-(21)", "[history][paper]") {
+TEST_CASE("The paper's example", "[history][paper]") {
+  // The paper's example: zeta* = 0.8 and eqs. (17)-(21)
   const hertz_law law(1.0, 1.0);  // scaled units
   const double f1 = 0.2, k1 = 1.5, z1 = 1.0;
   const tangential_law engine(law, f1, k1);
@@ -130,7 +133,8 @@ TEST_CASE("The paper's example: zeta* = 0.8 and eqs. (17)-(21)", "[history][pape
   }
 }
 
-TEST_CASE("Mindlin-Deresiewicz varying normal load (docs/closed_forms.md section 7)", "[history][mindlin][varying]") {
+TEST_CASE("Mindlin-Deresiewicz varying normal load", "[history][mindlin][varying]") {
+  // Mindlin-Deresiewicz varying normal load (docs/closed_forms.md section 7)
   const tangential_law engine(sphere, f, kappa);
   const double fp_scale = f * sphere.force(zeta);
   SECTION("Q and P raised together with dQ/dP = lambda < f: no slip, xi = kappa lambda zeta") {

@@ -40,7 +40,8 @@ double bed_error(int paths, std::size_t springs, std::uint64_t seed) {
 }
 }  // namespace
 
-TEST_CASE("Exact engine against the spring bed on 1000 random paths, the gap shrinking with N", "[history][springbed]") {
+TEST_CASE("Exact engine against the spring bed", "[history][springbed]") {
+  // Exact engine against the spring bed on 1000 random paths, the gap shrinking with N
   const double coarse = bed_error(1000, 250, 7), fine = bed_error(1000, 1000, 7);
   INFO("max |Fx - Fx_bed|/(f Fz(1)): N = 250: " << coarse << ", N = 1000: " << fine);
   // Measured 1.05e-4 and 1.3e-5: the midpoint bed converges like N^-1.5 here.
@@ -49,7 +50,8 @@ TEST_CASE("Exact engine against the spring bed on 1000 random paths, the gap shr
   CHECK(fine < coarse / 4);
 }
 
-TEST_CASE("Dissipation and stored energy agree with the spring bed", "[history][springbed][energy]") {
+TEST_CASE("Dissipation and stored energy", "[history][springbed][energy]") {
+  // Dissipation and stored energy agree with the spring bed
   const tangential_law engine(law, f, kappa);
   std::mt19937_64 rng(11);
   for (int p = 0; p < 20; ++p) {
@@ -68,7 +70,8 @@ TEST_CASE("Dissipation and stored energy agree with the spring bed", "[history][
   }
 }
 
-TEST_CASE("Coulomb's conditions at every step of random paths", "[history][coulomb]") {
+TEST_CASE("Coulomb's conditions on random paths", "[history][coulomb]") {
+  // Coulomb's conditions at every step of random paths
   const tangential_law engine(law, f, kappa);
   std::mt19937_64 rng(3);
   for (int p = 0; p < 100; ++p) {
@@ -109,7 +112,8 @@ TEST_CASE("Coulomb's conditions at every step of random paths", "[history][coulo
   }
 }
 
-TEST_CASE("Force control and displacement control reach the same states", "[history][force]") {
+TEST_CASE("Force and displacement control agree", "[history][force]") {
+  // Force control and displacement control reach the same states
   const tangential_law engine(law, f, kappa);
   std::mt19937_64 rng(5);
   int compared = 0;
@@ -129,7 +133,8 @@ TEST_CASE("Force control and displacement control reach the same states", "[hist
   CHECK(compared > 500);  // vertices before the first gross slip of each path
 }
 
-TEST_CASE("Force control beyond sliding is an error that says so", "[history][force]") {
+TEST_CASE("Force control beyond sliding", "[history][force]") {
+  // Force control beyond sliding is an error that says so
   const tangential_law engine(law, f, kappa);
   dynamic_state st;
   engine.step_force(st, 1.0, 0.0);
@@ -139,7 +144,8 @@ TEST_CASE("Force control beyond sliding is an error that says so", "[history][fo
   CHECK(st.tangential_force == 0);  // a refused step leaves the state alone
 }
 
-TEST_CASE("Proportional loading: no slip below f, the paper's eqs. (12)-(13)", "[history][proportional]") {
+TEST_CASE("Proportional loading", "[history][proportional]") {
+  // Proportional loading: no slip below f, the paper's eqs. (12)-(13)
   const tangential_law engine(law, f, kappa);
   dynamic_state st;
   engine.step_force(st, 0.2, 0.0);
@@ -153,7 +159,8 @@ TEST_CASE("Proportional loading: no slip below f, the paper's eqs. (12)-(13)", "
   }
 }
 
-TEST_CASE("A Masing cycle returns exactly to its state, and normal cycles at xi = 0 dissipate nothing", "[history][cycle]") {
+TEST_CASE("Masing cycle and normal cycles", "[history][cycle]") {
+  // A Masing cycle returns exactly to its state, and normal cycles at xi = 0 dissipate nothing
   const tangential_law engine(law, f, kappa);
   dynamic_state st;
   engine.step_normal(st, 0.8);

@@ -51,7 +51,8 @@ TEST_CASE("brush: force integrals and closed forms", "[brush]") {
 
 // The springs are independent: q = min(kx ξ, f p) is f[p(ζ) − p(ζ*)] exactly, and
 // Q = f[F'(ζ) − F'(ζ*)] equals ∫q dx.
-TEST_CASE("brush: reduced friction principle spring by spring", "[brush][reduction]") {
+TEST_CASE("brush: reduced friction principle", "[brush][reduction]") {
+  // brush: reduced friction principle spring by spring
   const double f = 0.3;
   for (const auto& law : {brush_law(local_profile::paraboloid("brush", 1.0), 2.0, 1.0),
                           brush_law(local_profile::rounded_punch("brush", 0.5, 2.0), 1.0, 4.0),

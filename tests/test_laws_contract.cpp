@@ -106,8 +106,8 @@ TEMPLATE_LIST_TEST_CASE("contract: no contact for lambda <= 0", "[contract]", al
   }
 }
 
-TEMPLATE_LIST_TEST_CASE("contract: positive, increasing, pressure only inside the contact", "[contract]",
-                        all_laws) {
+TEMPLATE_LIST_TEST_CASE("contract: positive and increasing", "[contract]", all_laws) {
+  // contract: positive, increasing, pressure only inside the contact
   for (const TestType& law : law_samples<TestType>::make()) {
     for (double lambda : sample_lambdas(law)) {
       INFO(describe(law, lambda));
@@ -127,7 +127,8 @@ TEMPLATE_LIST_TEST_CASE("contract: positive, increasing, pressure only inside th
 // Central difference with h = 1e-4 λ: truncation error (h/λ)² |m(m−1)(m−2)|/6 ≤ 1e-8 for
 // the power laws here (F ∝ λ^m, m ≤ 3) and rounding ε F/(h k) ≈ 1e-12, so 1e-7 relative
 // leaves a margin of 10 over the worst truncation while still catching a wrong factor.
-TEMPLATE_LIST_TEST_CASE("contract: stiffness is dF/dlambda (central difference)", "[contract]", all_laws) {
+TEMPLATE_LIST_TEST_CASE("contract: stiffness is dF/dlambda", "[contract]", all_laws) {
+  // contract: stiffness is dF/dlambda (central difference)
   for (const TestType& law : law_samples<TestType>::make()) {
     for (double lambda : sample_lambdas(law)) {
       INFO(describe(law, lambda));
@@ -142,8 +143,8 @@ TEMPLATE_LIST_TEST_CASE("contract: stiffness is dF/dlambda (central difference)"
 // (a − r)^{−1/2} loses the part of the integral within one ulp of the edge, where r
 // rounds to a: relative √(ε) ≈ 1.5e-8. Hence 1e-12 when the pressure is bounded at the
 // edge and 5e-8 otherwise (decided by the pressure itself, not by the law's name).
-TEMPLATE_LIST_TEST_CASE("contract: integral of the pressure over the contact is the force", "[contract]",
-                        all_laws) {
+TEMPLATE_LIST_TEST_CASE("contract: pressure integral is force", "[contract]", all_laws) {
+  // contract: integral of the pressure over the contact is the force
   for (const TestType& law : law_samples<TestType>::make()) {
     for (double lambda : sample_lambdas(law)) {
       INFO(describe(law, lambda));
@@ -169,8 +170,8 @@ TEMPLATE_LIST_TEST_CASE("contract: approach inverts force", "[contract]", all_la
 // The difference is the quantity the tangential laws live on (Q = f[F(ζ) − F(ζ*)]) and
 // must not cancel as ζ* → ζ: 4 ulps of the exact difference of the law's own formula,
 // evaluated in 50 digits (reference.cpp), over (ζ1 − ζ2)/ζ1 = 1e-15 … 1.
-TEMPLATE_LIST_TEST_CASE("contract: force_difference within 4 ulps of the 50-digit reference", "[contract]",
-                        all_laws) {
+TEMPLATE_LIST_TEST_CASE("contract: force_difference to 4 ulps", "[contract]", all_laws) {
+  // contract: force_difference within 4 ulps of the 50-digit reference
   for (const TestType& law : law_samples<TestType>::make()) {
     for (double z1 : sample_lambdas(law)) {
       for (int k = 0; k <= 15; ++k) {
@@ -194,8 +195,8 @@ TEMPLATE_LIST_TEST_CASE("contract: force_difference within 4 ulps of the 50-digi
 // Advancing contact: the pressure at every point of the current contact grows with λ
 // (the increment is a positive flat-punch-like distribution). Checked on a midpoint grid
 // (the centre may be singular) for both the plain values and pressure_difference.
-TEMPLATE_LIST_TEST_CASE("contract: pressure increases with lambda on the contact (advancing)", "[contract]",
-                        all_laws) {
+TEMPLATE_LIST_TEST_CASE("contract: pressure grows with lambda", "[contract]", all_laws) {
+  // contract: pressure increases with lambda on the contact (advancing)
   constexpr int grid = 40;
   for (const TestType& law : law_samples<TestType>::make()) {
     for (double lambda : sample_lambdas(law)) {
@@ -215,7 +216,8 @@ TEMPLATE_LIST_TEST_CASE("contract: pressure increases with lambda on the contact
 
 // ∫_0^λ F: adaptive Gauss–Kronrod on a smooth power of λ converges to ~1e-16; 1e-12. Split
 // where F is not smooth (force_breaks: e.g. the 2D rounded punch, F ∝ (a − b)^{3/2} from a = b).
-TEMPLATE_LIST_TEST_CASE("contract: force_integral is the integral of force", "[contract]", all_laws) {
+TEMPLATE_LIST_TEST_CASE("contract: force_integral", "[contract]", all_laws) {
+  // contract: force_integral is the integral of force
   for (const TestType& law : law_samples<TestType>::make()) {
     for (double lambda : sample_lambdas(law)) {
       INFO(describe(law, lambda));
@@ -233,7 +235,8 @@ TEMPLATE_LIST_TEST_CASE("contract: force_integral is the integral of force", "[c
 }
 
 // The runtime catalogue (CLI, tables) and the variant name the same laws.
-TEST_CASE("registry: law_catalogue() names exactly the alternatives of any_law", "[contract][registry]") {
+TEST_CASE("registry: catalogue matches any_law", "[contract][registry]") {
+  // registry: law_catalogue() names exactly the alternatives of any_law
   std::vector<std::string> from_variant, from_catalogue;
   [&]<class... L>(std::variant<L...>*) {
     (from_variant.emplace_back(law_samples<L>::make().front().name()), ...);

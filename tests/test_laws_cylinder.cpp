@@ -53,7 +53,8 @@ TEST_CASE("cylinder: spot values", "[cylinder]") {
 
 // docs/closed_forms.md §3b (checked there against a Flamant superposition to 1e-10): our closed
 // form (summed over both bodies) against the independent axis-strain integral of p.
-TEST_CASE("cylinder: reference approach equals the Flamant axis integral", "[cylinder][reference-depth]") {
+TEST_CASE("cylinder: Flamant axis integral", "[cylinder][reference-depth]") {
+  // cylinder: reference approach equals the Flamant axis integral
   const double e1 = 2.0, nu1 = 0.3, e2 = 0.7, nu2 = 0.45;
   const double inv_e = (1 - nu1 * nu1) / e1 + (1 - nu2 * nu2) / e2;
   const double chi = nu1 * (1 + nu1) / e1 + nu2 * (1 + nu2) / e2;
@@ -75,7 +76,8 @@ TEST_CASE("cylinder: reference approach equals the Flamant axis integral", "[cyl
 
 // The generic path of with_reference_depth (ζ = ∫P'δ₁, composite Gauss) on the cylinder
 // written as a half-plane table (h' = x/R, exact) must reproduce the cylinder's closed form.
-TEST_CASE("reference depth: generic integral reproduces the cylinder closed form", "[reference-depth]") {
+TEST_CASE("reference depth: cylinder closed form", "[reference-depth]") {
+  // reference depth: generic integral reproduces the cylinder closed form
   const double chi = 0.25;
   const with_reference_depth<cylinder_law> exact(cylinder_law(1.0, 2.0), 50.0, chi);
   const with_reference_depth<half_plane_law> generic(
@@ -94,7 +96,8 @@ TEST_CASE("reference depth: generic integral reproduces the cylinder closed form
 }
 
 // Rounded punch 2D with a depth: ζ(a) against the Flamant axis integral of its pressure.
-TEST_CASE("reference depth: rounded punch 2d against the Flamant axis integral", "[reference-depth]") {
+TEST_CASE("reference depth: rounded punch 2d", "[reference-depth]") {
+  // reference depth: rounded punch 2d against the Flamant axis integral
   const double e = 1.0, nu = 0.3;
   const double inv_e = 2 * (1 - nu * nu) / e, chi = 2 * nu * (1 + nu) / e;
   const rounded_punch_2d_law punch(1 / inv_e, 1.0, 10.0);
@@ -109,7 +112,8 @@ TEST_CASE("reference depth: rounded punch 2d against the Flamant axis integral",
   CHECK_THAT(law.stiffness(1e-14), WithinRel(1 / law.flat_compliance(1.0), 1e-6));
 }
 
-TEST_CASE("cylinder and reference depth: bad parameters", "[cylinder][bad-input]") {
+TEST_CASE("cylinder and reference depth: bad input", "[cylinder][bad-input]") {
+  // cylinder and reference depth: bad parameters
   CHECK_THROWS_MATCHES(cylinder_law(1.0, -1.0), invalid_parameter,
                        Catch::Matchers::Message("cylinder: radius R = -1, but must be finite and > 0"));
   CHECK_THROWS_MATCHES(with_reference_depth<cylinder_law>(cylinder_law(1.0, 1.0), 0.0, 0.1), invalid_parameter,

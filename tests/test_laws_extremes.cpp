@@ -45,7 +45,8 @@ void check_close(double got, long double log_expected) {
 }
 }  // namespace
 
-TEST_CASE("hertz in scaled units: zeta from 1e-200 to 1e200", "[extremes][hertz]") {
+TEST_CASE("hertz in scaled units", "[extremes][hertz]") {
+  // hertz in scaled units: zeta from 1e-200 to 1e200
   const hertz_law law(1.0, 1.0);
   for (int k = -200; k <= 200; k += 5) {
     const double zeta = std::pow(10.0, k);
@@ -61,7 +62,8 @@ TEST_CASE("hertz in scaled units: zeta from 1e-200 to 1e200", "[extremes][hertz]
   }
 }
 
-TEST_CASE("power law in scaled units: zeta from 1e-200 to 1e200, n from 0.5 to 1000", "[extremes][power]") {
+TEST_CASE("power law in scaled units", "[extremes][power]") {
+  // power law in scaled units: zeta from 1e-200 to 1e200, n from 0.5 to 1000
   for (double n : {0.5, 0.75, 1.0, 1.5, 2.0, 3.0, 7.0, 30.0, 100.0, 300.0, 1000.0}) {
     const power_law law(1.0, 1.0, n);
     for (int k = -200; k <= 200; k += 10) {
@@ -79,7 +81,8 @@ TEST_CASE("power law in scaled units: zeta from 1e-200 to 1e200, n from 0.5 to 1
 
 // The difference for n from 0.5 to 1000, at ζ where F is representable: 4 ulps of the
 // 50-digit reference, as in the contract.
-TEST_CASE("power law: force_difference within 4 ulps for n from 0.5 to 1000", "[extremes][power]") {
+TEST_CASE("power law: force_difference to 4 ulps", "[extremes][power]") {
+  // power law: force_difference within 4 ulps for n from 0.5 to 1000
   for (double n : {0.5, 0.75, 1.0, 1.5, 2.0, 3.0, 7.0, 30.0, 100.0, 300.0, 1000.0}) {
     for (double c : {1.0, 0.01}) {
       const power_law law(1.0, c, n);
@@ -97,7 +100,8 @@ TEST_CASE("power law: force_difference within 4 ulps for n from 0.5 to 1000", "[
   }
 }
 
-TEST_CASE("cone and flat punch: zeta from 1e-150 to 1e150", "[extremes]") {
+TEST_CASE("cone and flat punch in scaled units", "[extremes]") {
+  // cone and flat punch: zeta from 1e-150 to 1e150
   const cone_law cone(1.0, std::numbers::pi / 4);       // F = 2ζ²/π, k = 4ζ/π
   const flat_punch_law punch(1.0, 1.0);                 // F = 2ζ, k = 2
   for (int k = -150; k <= 150; k += 10) {

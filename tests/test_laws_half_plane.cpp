@@ -28,7 +28,8 @@ std::string write_file(const std::string& name, const std::string& text) {
 }  // namespace
 
 // h' = x/R as a two-row table is exactly the cylinder: P, dP/da, p to rounding.
-TEST_CASE("half-plane: table h' = x/R reproduces the cylinder", "[half-plane]") {
+TEST_CASE("half-plane: table reproduces cylinder", "[half-plane]") {
+  // half-plane: table h' = x/R reproduces the cylinder
   const double e = 1.5, r = 4.0;
   const half_plane_law law(e, piecewise_linear_slope({0.0, 1.0}, {0.0, 1 / r}));
   const cylinder_law cyl(e, r);
@@ -42,7 +43,8 @@ TEST_CASE("half-plane: table h' = x/R reproduces the cylinder", "[half-plane]") 
 }
 
 // h' = (x − b)_+/R as the table (0,0), (b,0), (2b,b/R) is exactly the 2D rounded punch.
-TEST_CASE("half-plane: table reproduces the rounded punch 2d closed forms", "[half-plane]") {
+TEST_CASE("half-plane: table rounded punch 2d", "[half-plane]") {
+  // half-plane: table reproduces the rounded punch 2d closed forms
   const double e = 1.0, b = 1.0, r = 10.0;
   const half_plane_law law(e, piecewise_linear_slope({0.0, b, 2 * b}, {0.0, 0.0, b / r}));
   const rounded_punch_2d_law punch(e, b, r);
@@ -65,7 +67,8 @@ TEST_CASE("half-plane: table reproduces the rounded punch 2d closed forms", "[ha
 }
 
 // The same through callables (adaptive quadrature path).
-TEST_CASE("half-plane: callable h', h'' reproduce the rounded punch 2d", "[half-plane]") {
+TEST_CASE("half-plane: callable rounded punch 2d", "[half-plane]") {
+  // half-plane: callable h', h'' reproduce the rounded punch 2d
   const double b = 0.5, r = 3.0;
   const auto law = make_half_plane_law(
       2.0, [=](double x) { return x > b ? (x - b) / r : 0.0; }, [=](double x) { return x > b ? 1 / r : 0.0; },
@@ -80,7 +83,8 @@ TEST_CASE("half-plane: callable h', h'' reproduce the rounded punch 2d", "[half-
 }
 
 // A convex three-segment slope with no closed form: ∫p dx = P and dP/da by differences.
-TEST_CASE("half-plane: general table, force integral and stiffness", "[half-plane]") {
+TEST_CASE("half-plane: general table", "[half-plane]") {
+  // half-plane: general table, force integral and stiffness
   const half_plane_law law(3.0, piecewise_linear_slope({0.0, 0.2, 0.6, 1.5}, {0.0, 0.05, 0.3, 2.0}));
   for (double a : {0.1, 0.4, 1.0, 3.0}) {
     std::vector<double> cuts{0.0, a};
@@ -98,7 +102,8 @@ TEST_CASE("half-plane: general table, force integral and stiffness", "[half-plan
   }
 }
 
-TEST_CASE("half-plane: bad tables name the file, line and column", "[half-plane][bad-input]") {
+TEST_CASE("half-plane: bad tables", "[half-plane][bad-input]") {
+  // half-plane: bad tables name the file, line and column
   const std::optional<double> e = 1.0;
   const auto path = write_file("hp_bad_number.csv", "x,dh\n0,0\n1,abc\n");
   CHECK_THROWS_WITH(make_law("half-plane", {{"file", path}}, e),

@@ -39,7 +39,8 @@ double force_from_pressure(const rounded_punch_law& law, double zeta) {
 
 // The compact form and the original form are algebraically equal; at a/b >= 1.1 the
 // original loses at most a few digits to cancellation, so 1e-12.
-TEST_CASE("rounded punch: F(a), zeta(a) match the original closed forms", "[rounded-punch]") {
+TEST_CASE("rounded punch: original closed forms", "[rounded-punch]") {
+  // rounded punch: F(a), zeta(a) match the original closed forms
   const rounded_punch_law law(2.0, 1.0, 10.0);
   for (double a : {1.1, 1.5, 2.0, 5.0}) {
     INFO("a = " << a);
@@ -61,7 +62,8 @@ TEST_CASE("rounded punch: spot value at a = 2b", "[rounded-punch]") {
   CHECK_THAT(law.stiffness(zeta), WithinRel(8.0, 1e-14));
 }
 
-TEST_CASE("rounded punch: force is the integral of the pressure", "[rounded-punch]") {
+TEST_CASE("rounded punch: force integral", "[rounded-punch]") {
+  // rounded punch: force is the integral of the pressure
   // tanh–sinh split at r = b converges to ~1e-15; the pressure's own Gauss–Kronrod error
   // is below 1e-14 (measured: worst 5e-15 here), so 1e-13.
   for (const auto& law : {rounded_punch_law(1.0, 1.0, 10.0), rounded_punch_law(666.7, 5.0, 80.0)}) {
@@ -73,7 +75,8 @@ TEST_CASE("rounded punch: force is the integral of the pressure", "[rounded-punc
 }
 
 // Central difference, h = 1e-5 ζ: truncation (h/ζ)²·F'''ζ²/(6F') ≲ 1e-10, rounding 1e-11.
-TEST_CASE("rounded punch: stiffness is dF/dzeta = 2E*a", "[rounded-punch]") {
+TEST_CASE("rounded punch: stiffness", "[rounded-punch]") {
+  // rounded punch: stiffness is dF/dzeta = 2E*a
   const rounded_punch_law law(1.0, 1.0, 10.0);
   for (double zeta : {1e-4, 0.01, 0.3, 3.0}) {
     const double h = 1e-5 * zeta;
@@ -111,7 +114,8 @@ TEST_CASE("rounded punch: R -> 0 is the flat punch", "[rounded-punch][limits]") 
 
 // a → b: θ³ series. With a/b − 1 = 1e-9, θ = √(2e-9): ζ = a²θ³/(3R)(1 − θ²/10 + …) and
 // F = 2E*bζ(1 + O(θ²)); both checked against the leading terms to the size of the next one.
-TEST_CASE("rounded punch: a -> b stays accurate (series)", "[rounded-punch][limits]") {
+TEST_CASE("rounded punch: a -> b series", "[rounded-punch][limits]") {
+  // rounded punch: a -> b stays accurate (series)
   const double b = 1.0, r = 10.0, e = 1.0;
   const rounded_punch_law law(e, b, r);
   for (double eps : {1e-3, 1e-6, 1e-9, 1e-12}) {
@@ -131,7 +135,8 @@ TEST_CASE("rounded punch: a -> b stays accurate (series)", "[rounded-punch][limi
 
 // Without cancellation: the difference against an adaptive Gauss–Kronrod integral of the
 // stiffness (an independent path) for (ζ1 − ζ2)/ζ1 down to 1e-12.
-TEST_CASE("rounded punch: force_difference against integral of the stiffness", "[rounded-punch]") {
+TEST_CASE("rounded punch: force_difference", "[rounded-punch]") {
+  // rounded punch: force_difference against integral of the stiffness
   const rounded_punch_law law(1.0, 1.0, 10.0);
   for (double z1 : {1e-5, 0.02, 1.0}) {
     for (double rel : {0.5, 1e-3, 1e-8, 1e-12}) {

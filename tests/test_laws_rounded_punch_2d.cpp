@@ -54,7 +54,8 @@ TEST_CASE("rounded punch 2d: spot value at a = 2b", "[rounded-punch-2d]") {
 }
 
 // Bounded pressure, tanh–sinh split at x = b: 1e-13 (measured <= 2e-15 for a/b >= 1.15).
-TEST_CASE("rounded punch 2d: force is the integral of the pressure", "[rounded-punch-2d]") {
+TEST_CASE("rounded punch 2d: force integral", "[rounded-punch-2d]") {
+  // rounded punch 2d: force is the integral of the pressure
   for (const auto& law : {rounded_punch_2d_law(1.0, 1.0, 10.0), rounded_punch_2d_law(666.7, 5.0, 80.0)}) {
     const double b = law.flat_half_width();
     for (double a : {b * 1.001, b * 1.01, b * 1.08, b * 1.3, 2 * b, 10 * b}) {
@@ -67,7 +68,8 @@ TEST_CASE("rounded punch 2d: force is the integral of the pressure", "[rounded-p
 // The factored closed form against the increment integral, in the flat, at the corner,
 // on the rounded part and near the edge; 1e-12 relative to p(0) (the log-singular slope at
 // x = b limits the reference quadrature, not the closed form).
-TEST_CASE("rounded punch 2d: factored form equals the increment integral", "[rounded-punch-2d]") {
+TEST_CASE("rounded punch 2d: factored form", "[rounded-punch-2d]") {
+  // rounded punch 2d: factored form equals the increment integral
   const rounded_punch_2d_law law(1.0, 1.0, 10.0);
   for (double a : {1.2, 1.5, 3.0, 20.0}) {
     const double p0 = law.pressure(0.0, a);
@@ -82,7 +84,8 @@ TEST_CASE("rounded punch 2d: factored form equals the increment integral", "[rou
 
 // The singular integral equation (1/π) PV∫ p(s)/(x − s) ds = (E*/2) h'(x), by singularity
 // subtraction: ∫ (p(s) − p(x))/(x − s) ds + p(x) ln((a + x)/(a − x)); split at ±b and x.
-TEST_CASE("rounded punch 2d: pressure satisfies the singular integral equation", "[rounded-punch-2d]") {
+TEST_CASE("rounded punch 2d: singular equation", "[rounded-punch-2d]") {
+  // rounded punch 2d: pressure satisfies the singular integral equation
   const double e = 1.0, b = 1.0, r = 10.0, a = 1.5;
   const rounded_punch_2d_law law(e, b, r);
   for (double x : {0.0, 0.4, 0.9, 1.2, 1.4}) {
@@ -126,7 +129,8 @@ TEST_CASE("rounded punch 2d: b -> 0 is the cylinder", "[rounded-punch-2d][limits
 
 // At fixed P, R → 0: p → P/(π√(b² − x²)) in the flat, with corrections O(√(R·(a − b)))…;
 // docs/closed_forms.md reports 3e-5 at R = 1e-6 (b = 1, P such that a − b ~ R).
-TEST_CASE("rounded punch 2d: R -> 0 at fixed P is the flat punch", "[rounded-punch-2d][limits]") {
+TEST_CASE("rounded punch 2d: R -> 0 is flat punch", "[rounded-punch-2d][limits]") {
+  // rounded punch 2d: R -> 0 at fixed P is the flat punch
   const double load = 1e-3, b = 1.0;
   double previous = 1.0;
   for (double r : {1e-2, 1e-4, 1e-6}) {
@@ -146,7 +150,8 @@ TEST_CASE("rounded punch 2d: R -> 0 at fixed P is the flat punch", "[rounded-pun
 
 // a → b: P = (E*a²/(4R))(2ψ − sin 2ψ) with 2ψ − sin 2ψ = (2ψ)³/6 (1 − (2ψ)²/20 + …): the
 // series keeps full precision where the direct form would have lost everything.
-TEST_CASE("rounded punch 2d: a -> b stays accurate (series)", "[rounded-punch-2d][limits]") {
+TEST_CASE("rounded punch 2d: a -> b series", "[rounded-punch-2d][limits]") {
+  // rounded punch 2d: a -> b stays accurate (series)
   const double e = 1.0, b = 1.0, r = 10.0;
   const rounded_punch_2d_law law(e, b, r);
   for (double eps : {1e-4, 1e-8, 1e-12}) {
@@ -160,7 +165,8 @@ TEST_CASE("rounded punch 2d: a -> b stays accurate (series)", "[rounded-punch-2d
   }
 }
 
-TEST_CASE("rounded punch 2d: force and pressure differences without cancellation", "[rounded-punch-2d]") {
+TEST_CASE("rounded punch 2d: no cancellation", "[rounded-punch-2d]") {
+  // rounded punch 2d: force and pressure differences without cancellation
   const rounded_punch_2d_law law(1.0, 1.0, 10.0);
   for (double a1 : {1.001, 1.3, 5.0}) {
     for (double rel : {0.3, 1e-4, 1e-9, 1e-13}) {
@@ -185,7 +191,8 @@ TEST_CASE("rounded punch 2d: force and pressure differences without cancellation
 // Its leading terms cancel to O(ψ⁵) against O(ψ): ~ε/ψ⁴ relative, <= 2e-15 at a >= 1.15b,
 // hence 1e-13. The kink of P at a = b (P ~ (a − b)^{3/2}) is the reason for a closed form:
 // an unsplit quadrature over [0, a] is off by 2.4e-11 at a = 1.15b (measured).
-TEST_CASE("rounded punch 2d: force_integral is the closed-form integral of P", "[rounded-punch-2d]") {
+TEST_CASE("rounded punch 2d: force_integral", "[rounded-punch-2d]") {
+  // rounded punch 2d: force_integral is the closed-form integral of P
   for (const auto& law : {rounded_punch_2d_law(1.0, 1.0, 10.0), rounded_punch_2d_law(666.7, 5.0, 80.0)}) {
     const double b = law.flat_half_width(), e = law.effective_modulus(), r = law.corner_radius();
     for (double a : {1.15 * b, 1.5 * b, 3 * b, 10 * b}) {

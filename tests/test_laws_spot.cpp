@@ -27,7 +27,8 @@ double kappa_n(double n) { return std::sqrt(pi) * std::tgamma(n / 2 + 1) / std::
 
 // Hertz 1882; Johnson 1985 §4.2; docs/closed_forms.md §1. Every operation here is exact to a
 // few ulps, hence 1e-12 relative.
-TEST_CASE("hertz: F = (4/3)E*sqrt(R) zeta^(3/2), a = sqrt(R zeta), k = 2E*a, p0 = 2E*a/(pi R)", "[spot][hertz]") {
+TEST_CASE("hertz: spot values", "[spot][hertz]") {
+  // hertz: F = (4/3)E*sqrt(R) zeta^(3/2), a = sqrt(R zeta), k = 2E*a, p0 = 2E*a/(pi R)
   const double e_star = 1.153846153846e11, radius = 0.005;
   const hertz_law law(e_star, radius);
   for (double zeta : {1e-9, 1e-6, 4e-6, 1e-4}) {
@@ -67,7 +68,8 @@ TEST_CASE("power law n = 2, c = 1/(2R) equals Hertz", "[spot][power]") {
 
 // docs/closed_forms.md §5: ζ = κₙ c aⁿ, F = (2n/(n+1))E*κₙ c a^{n+1}, so F/(2E*aζ) = n/(n+1)
 // exactly, for every n (0.909, 0.976, 0.994 at n = 10, 40, 160 are quoted there).
-TEST_CASE("power law: zeta = kappa_n c a^n and F/(2E* a zeta) = n/(n+1)", "[spot][power]") {
+TEST_CASE("power law: spot values", "[spot][power]") {
+  // power law: zeta = kappa_n c a^n and F/(2E* a zeta) = n/(n+1)
   for (double n : {0.5, 1.0, 1.5, 2.0, 3.0, 4.0, 10.0, 40.0, 160.0}) {
     const double e_star = 2.0, c = 0.75;
     const power_law law(e_star, c, n);
@@ -87,7 +89,8 @@ TEST_CASE("power law: zeta = kappa_n c a^n and F/(2E* a zeta) = n/(n+1)", "[spot
 // n = 4: ∫_ρ^1 s³/√(s² − ρ²) ds = ρ²s + s³/3 with s = √(1 − ρ²), so
 // p(r) = (4κ₄cE*a³/π)(ρ²s + s³/3), κ₄ = 8/3 (docs/closed_forms.md §5). The law evaluates the
 // integral by tanh–sinh quadrature: 1e-12.
-TEST_CASE("power law n = 4: pressure equals its elementary closed form", "[spot][power]") {
+TEST_CASE("power law n = 4: pressure", "[spot][power]") {
+  // power law n = 4: pressure equals its elementary closed form
   const double e_star = 1.7, c = 0.4, zeta = 0.05;
   const power_law law(e_star, c, 4.0);
   const double a = std::pow(zeta / (8.0 / 3.0 * c), 0.25);
@@ -105,7 +108,8 @@ TEST_CASE("power law n = 4: pressure equals its elementary closed form", "[spot]
 // n < 1 near the centre: ∫_ρ^1 s^{n−1}/√(s² − ρ²) ds = ρ^{n−1}B((1−n)/2, 1/2)/2 − 1/(1−n)
 // − ρ²/(2(3−n)) − O(ρ⁴) (split at ∞ and expand the tail). At ρ <= 1e-8 the neglected
 // terms are below 1e-30 of the leading one: 1e-13 (quadrature with a 64ε stop).
-TEST_CASE("power law n < 1: centre-singular pressure at r/a down to 1e-300", "[spot][power]") {
+TEST_CASE("power law n < 1: singular centre", "[spot][power]") {
+  // power law n < 1: centre-singular pressure at r/a down to 1e-300
   for (double n : {0.5, 0.9}) {
     const power_law law(1.0, 1.0, n);
     const double zeta = 1.0, a = law.contact_radius(zeta);
@@ -120,7 +124,8 @@ TEST_CASE("power law n < 1: centre-singular pressure at r/a down to 1e-300", "[s
 
 // Love 1939 / Sneddon 1965; docs/closed_forms.md §5: ζ = (π/2) a tanθ, F = 2E*ζ²/(π tanθ) =
 // (π/2)E*a² tanθ, p(r) = (E* tanθ/2) arccosh(a/r). Elementary: 1e-12.
-TEST_CASE("cone: F = 2E* zeta^2/(pi tan theta), p = (E* tan theta/2) arccosh(a/r)", "[spot][cone]") {
+TEST_CASE("cone: spot values", "[spot][cone]") {
+  // cone: F = 2E* zeta^2/(pi tan theta), p = (E* tan theta/2) arccosh(a/r)
   const double e_star = 2.1e11, theta = 0.3;
   const cone_law law(e_star, theta);
   const double t = std::tan(theta);
@@ -142,7 +147,8 @@ TEST_CASE("cone: F = 2E* zeta^2/(pi tan theta), p = (E* tan theta/2) arccosh(a/r
 }
 
 // Boussinesq 1885; docs/closed_forms.md §5: F = 2E*aζ, k = 2E*a, p = E*ζ/(π√(a² − r²)).
-TEST_CASE("flat punch: F = 2E* a zeta, p = E* zeta/(pi sqrt(a^2 - r^2))", "[spot][flat-punch]") {
+TEST_CASE("flat punch: spot values", "[spot][flat-punch]") {
+  // flat punch: F = 2E* a zeta, p = E* zeta/(pi sqrt(a^2 - r^2))
   const double e_star = 7e10, a = 2e-3;
   const flat_punch_law law(e_star, a);
   for (double zeta : {1e-9, 1e-6}) {
@@ -163,7 +169,8 @@ TEST_CASE("flat punch: F = 2E* a zeta, p = E* zeta/(pi sqrt(a^2 - r^2))", "[spot
 // Over the laws whose force uses only functions Boost 1.74's autodiff implements (it has
 // no log1p/expm1); the others are held to the central difference of the contract.
 using autodiff_laws = std::tuple<hertz_law, power_law, cone_law, flat_punch_law>;
-TEMPLATE_LIST_TEST_CASE("autodiff derivative of force equals stiffness", "[spot][autodiff]", autodiff_laws) {
+TEMPLATE_LIST_TEST_CASE("autodiff: force derivative", "[spot][autodiff]", autodiff_laws) {
+  // autodiff derivative of force equals stiffness
   using boost::math::differentiation::make_fvar;
   for (const TestType& law : elfric::test::law_samples<TestType>::make()) {
     for (double lambda : elfric::test::sample_lambdas(law)) {

@@ -69,7 +69,8 @@ std::string write_file(const std::string& name, const std::string& text) {
 // The orders themselves are checked by halving the spacing (400 samples): the error ratios
 // must be near 2³ and 2² (between 0.7× and 1.3× of them), which a wrong slope formula or
 // a mis-evaluated cubic would not give.
-TEST_CASE("tabulated: a sampled Hertz curve reproduces Hertz to its interpolation error", "[tabulated]") {
+TEST_CASE("tabulated: sampled Hertz curve", "[tabulated]") {
+  // tabulated: a sampled Hertz curve reproduces Hertz to its interpolation error
   const hertz_law hertz(1.0, 1.0);
   const tabulated_law coarse = sampled_hertz(hertz, 200);
   const tabulated_law fine = sampled_hertz(hertz, 399);  // every coarse interval halved (geometrically)
@@ -97,7 +98,8 @@ TEST_CASE("tabulated: a sampled Hertz curve reproduces Hertz to its interpolatio
 // 1/√(a(s)² − r²) amplifies the error of a near ζ_r, so p converges more slowly than F'.
 // Measured, 200 samples: 3.5e-3 (r <= 0.9a), 1.1e-2 (r > 0.9a); 399: 1.3e-3, 3.3e-3. Bounds
 // 1.5× the 200-sample values, and halving the spacing must cut both by more than 2.
-TEST_CASE("tabulated: pressure of a sampled Hertz curve", "[tabulated]") {
+TEST_CASE("tabulated: sampled Hertz pressure", "[tabulated]") {
+  // tabulated: pressure of a sampled Hertz curve
   const hertz_law hertz(1.0, 1.0);
   auto worst = [&](const tabulated_law& tab, bool edge) {
     double err = 0;
@@ -125,7 +127,8 @@ TEST_CASE("tabulated: pressure of a sampled Hertz curve", "[tabulated]") {
 }
 
 // Every bad file names its line (through invalid_row's 1-based data row).
-TEST_CASE("tabulated: bad files are rejected naming the line", "[tabulated][bad-input]") {
+TEST_CASE("tabulated: bad files name the line", "[tabulated][bad-input]") {
+  // tabulated: bad files are rejected naming the line
   const std::optional<double> e_star = 1.0;
   auto load = [&](const std::string& path) { return make_law("tabulated", {{"file", path}}, e_star); };
   const auto unsorted = write_file("tab_unsorted.csv", "zeta,Fz\n0.1,1\n0.3,2\n0.2,3\n");

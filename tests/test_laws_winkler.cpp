@@ -40,7 +40,8 @@ std::string write_file(const std::string& name, const std::string& text) {
 
 // docs/closed_forms.md §4 (VERIFIED there to 7e-16): paraboloid F = πkzRζ², a = √(2Rζ);
 // cone F = πkzζ³/(3tan²θ); power F = πkz(n/(n+2))ζa². GK on polynomials/powers: 1e-13.
-TEST_CASE("winkler: force integrals and closed forms", "[winkler]") {
+TEST_CASE("winkler: integrals and closed forms", "[winkler]") {
+  // winkler: force integrals and closed forms
   const double kz = 3.0, kx = 2.0, r = 2.0, th = 0.4;
   const winkler_law par(local_profile::paraboloid("winkler", r), kz, kx);
   const winkler_law cone(local_profile::cone("winkler", th), kz, kx);
@@ -66,7 +67,8 @@ TEST_CASE("winkler: force integrals and closed forms", "[winkler]") {
 }
 
 // Power law, n → ∞: the flat punch of radius c^{−1/n} → 1, F/(πkzζa²) = n/(n+2) → 1.
-TEST_CASE("winkler: power profile with large n tends to the flat punch", "[winkler][limits]") {
+TEST_CASE("winkler: large n is the flat punch", "[winkler][limits]") {
+  // winkler: power profile with large n tends to the flat punch
   for (double n : {10.0, 100.0, 1e4}) {
     const winkler_law law(local_profile::power("winkler", 1.0, n), 1.0, 1.0);
     const double zeta = 0.3, a = law.contact_radius(zeta);
@@ -76,7 +78,8 @@ TEST_CASE("winkler: power profile with large n tends to the flat punch", "[winkl
 }
 
 // A table on the cone's own nodes is the cone exactly (piecewise linear is exact): 1e-14.
-TEST_CASE("winkler: a table reproduces a piecewise-linear profile exactly", "[winkler]") {
+TEST_CASE("winkler: piecewise-linear table", "[winkler]") {
+  // winkler: a table reproduces a piecewise-linear profile exactly
   const double th = 0.3, t = std::tan(th);
   const winkler_law cone(local_profile::cone("winkler", th), 1.0, 1.0);
   const winkler_law table(local_profile::table("winkler", {0.0, 0.5, 1.0}, {0.0, 0.5 * t, t}), 1.0, 1.0);
@@ -95,7 +98,8 @@ TEST_CASE("winkler: a table reproduces a piecewise-linear profile exactly", "[wi
 // while kx ξ < f p and slides at f p; that is f[p(ζ) − p(ζ*)] with ζ* = ζ − ξ/(fκ).
 // Pointwise agreement to rounding (4 ulps of f p), and Q = f[F(ζ) − F(ζ*)] against the
 // direct traction integrated over the disc (GK split at the stick radius) to 1e-13.
-TEST_CASE("winkler: reduced friction principle spring by spring", "[winkler][reduction]") {
+TEST_CASE("winkler: reduced friction principle", "[winkler][reduction]") {
+  // winkler: reduced friction principle spring by spring
   const double f = 0.4;
   for (const auto& law : {winkler_law(local_profile::paraboloid("winkler", 1.0), 3.0, 2.0),
                           winkler_law(local_profile::cone("winkler", 0.2), 1.0, 5.0),

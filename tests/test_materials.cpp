@@ -11,7 +11,8 @@ using Catch::Matchers::WithinAbs;
 using Catch::Matchers::WithinRel;
 
 // κ = E*/(4G*) with 1/E* = 2(1−ν²)/E, 1/G* = 2(2−ν)/G: (2−ν)/(2(1−ν)) exactly (Mindlin 1949).
-TEST_CASE("equal bodies: kappa = (2 - nu)/(2(1 - nu))", "[materials]") {
+TEST_CASE("equal bodies: kappa", "[materials]") {
+  // equal bodies: kappa = (2 - nu)/(2(1 - nu))
   for (double nu : {-0.9, 0.0, 0.25, 0.3, 0.33, 0.45, 0.5}) {
     INFO("nu = " << nu);
     const auto pair = contact_pair::equal(material(2.1e11, nu));
@@ -28,7 +29,8 @@ TEST_CASE("equal bodies: kappa = (2 - nu)/(2(1 - nu))", "[materials]") {
 }
 
 // The formulas written out independently of models/material.cpp, for a dissimilar pair.
-TEST_CASE("dissimilar pair: E*, G*, kappa, alpha, beta from their definitions", "[materials]") {
+TEST_CASE("dissimilar pair: definitions", "[materials]") {
+  // dissimilar pair: E*, G*, kappa, alpha, beta from their definitions
   const double e1 = 2.1e11, nu1 = 0.29, e2 = 7.0e10, nu2 = 0.34;
   const double g1 = e1 / (2 * (1 + nu1)), g2 = e2 / (2 * (1 + nu2));
   const auto pair = contact_pair::dissimilar(material(e1, nu1), material(e2, nu2));
@@ -54,7 +56,8 @@ TEST_CASE("dissimilar pair: E*, G*, kappa, alpha, beta from their definitions", 
 // The reference paper's steel/aluminium pair (docs/closed_forms.md §6): steel ν = 0.30,
 // G = 83 077 N/mm²; aluminium ν = 0.33, G = 22 556 N/mm². Absolute tolerances are half a
 // unit of the last quoted digit.
-TEST_CASE("steel/aluminium: the reference paper's figures", "[materials][paper]") {
+TEST_CASE("steel/aluminium: paper's figures", "[materials][paper]") {
+  // steel/aluminium: the reference paper's figures
   const auto steel = material::from_shear_modulus(83077, 0.30);
   const auto aluminium = material::from_shear_modulus(22556, 0.33);
   CHECK_THAT(steel.youngs_modulus(), WithinAbs(216000.2, 0.05));  // 2G(1+ν)
@@ -86,7 +89,8 @@ TEST_CASE("steel/aluminium: the reference paper's figures", "[materials][paper]"
   CHECK_THAT(steel_rigid.dundurs_beta(), WithinAbs(0.2857, 5e-5));
 }
 
-TEST_CASE("rigid counterpart: E* = E/(1 - nu^2), alpha = 1, beta = (1 - 2nu)/(2(1 - nu))", "[materials]") {
+TEST_CASE("rigid counterpart", "[materials]") {
+  // rigid counterpart: E* = E/(1 - nu^2), alpha = 1, beta = (1 - 2nu)/(2(1 - nu))
   for (double nu : {0.0, 0.3, 0.5}) {
     INFO("nu = " << nu);
     const auto pair = contact_pair::rigid(material(2e11, nu));

@@ -31,7 +31,8 @@ struct steel_sphere {
 
 }  // namespace
 
-TEST_CASE("oblique impact: the frictionless normal impact of Hertz", "[impact][hertz]") {
+TEST_CASE("oblique impact: frictionless Hertz", "[impact][hertz]") {
+  // oblique impact: the frictionless normal impact of Hertz
   const steel_sphere s;
   const normal_impact n = frictionless_impact(s.law, s.mass, s.speed);
   // Johnson 1985 eq. (11.24): ζ_max = (15MV²/(16E*√R))^{2/5}; t_c = 2 ζ_max/V ∫_0^1 dx/√(1 − x^{5/2})
@@ -49,7 +50,8 @@ TEST_CASE("oblique impact: the frictionless normal impact of Hertz", "[impact][h
   CHECK_THAT(c.duration, WithinRel(2 / (m + 1) * boost::math::beta(1 / (m + 1), 0.5) * c.max_approach / s.speed, 1e-12));
 }
 
-TEST_CASE("oblique impact: sliding throughout gives psi_out = psi_in - 4 chi, from psi_in = 4 chi - 1", "[impact]") {
+TEST_CASE("oblique impact: sliding throughout", "[impact]") {
+  // oblique impact: sliding throughout gives psi_out = psi_in - 4 chi, from psi_in = 4 chi - 1
   // While the contact slides, F_x = f F_z, so v_t − fκv_n changes linearly with the normal
   // impulse; it stays >= 0 (sliding continues, the memory is all w = f) iff it does at both ends:
   // ψ_in >= 1 and ψ_out = ψ_in − 4χ >= −1. Hence sliding throughout exactly for ψ_in >= 4χ − 1
@@ -79,7 +81,8 @@ TEST_CASE("oblique impact: sliding throughout gives psi_out = psi_in - 4 chi, fr
   CHECK(below.psi_out > psi_below - 4 * chi + 1e-3);
 }
 
-TEST_CASE("oblique impact: energy balance, second-order convergence, and the spring bed", "[impact][spring-bed]") {
+TEST_CASE("oblique impact: energy and convergence", "[impact][spring-bed]") {
+  // oblique impact: energy balance, second-order convergence, and the spring bed
   const steel_sphere s;
   for (const double psi : {0.1, 1.0, 2.5, 4.0}) {
     INFO("psi_in = " << psi);
@@ -115,7 +118,8 @@ TEST_CASE("oblique impact: energy balance, second-order convergence, and the spr
   }
 }
 
-TEST_CASE("oblique impact: fixed memory converges to the exact engine as the capacity grows", "[impact]") {
+TEST_CASE("oblique impact: fixed memory converges", "[impact]") {
+  // oblique impact: fixed memory converges to the exact engine as the capacity grows
   // Each loading step with a new stick ratio adds a band (about half the 2000 steps), so a fixed
   // stack merges throughout; the merge bound keeps F_x close, and ψ_out follows.
   const steel_sphere s;
@@ -133,7 +137,8 @@ TEST_CASE("oblique impact: fixed memory converges to the exact engine as the cap
   }
 }
 
-TEST_CASE("oblique impact: bad input names the parameter", "[impact][bad-input]") {
+TEST_CASE("oblique impact: bad input", "[impact][bad-input]") {
+  // oblique impact: bad input names the parameter
   const steel_sphere s;
   CHECK_THROWS_WITH(impact_masses::body_on_base(-1, 0.4), Catch::Matchers::Contains("mass = -1"));
   CHECK_THROWS_WITH(impact_masses::equal_bodies(1, 0), Catch::Matchers::Contains("gyration ratio"));

@@ -52,7 +52,8 @@ double worst_random_error(const Table& t, Exact exact, int samples) {
 }
 }  // namespace
 
-TEST_CASE("axes: uniform and geometric nodes, bad input named", "[tables]") {
+TEST_CASE("axes: uniform and geometric nodes", "[tables]") {
+  // axes: uniform and geometric nodes, bad input named
   const axis u = uniform_axis("zeta", 0, 1, 5);
   CHECK(u.nodes() == std::vector<double>{0, 0.25, 0.5, 0.75, 1});
   const axis g = geometric_axis("xi", 0, 7, 4, 2);  // intervals 1, 2, 4
@@ -66,7 +67,8 @@ TEST_CASE("axes: uniform and geometric nodes, bad input named", "[tables]") {
   CHECK_THROWS_AS(geometric_axis("xi", 0, 1, 3, -2), invalid_parameter);
 }
 
-TEST_CASE("loading table: nodes are the exact Cattaneo-Mindlin values", "[tables]") {
+TEST_CASE("loading table: exact nodes", "[tables]") {
+  // loading table: nodes are the exact Cattaneo-Mindlin values
   const tangential_law engine(hertz, f, kappa);
   const auto t = tabulate_loading(engine, uniform_axis("zeta", 0, 0.002, 9), uniform_axis("xi", -0.0008, 0.0008, 17));
   for (std::size_t i = 0; i < t.zeta.size(); ++i)
@@ -80,7 +82,8 @@ TEST_CASE("loading table: nodes are the exact Cattaneo-Mindlin values", "[tables
     }
 }
 
-TEST_CASE("loading table: the recorded error bounds the error at random points", "[tables]") {
+TEST_CASE("loading table: error bound holds", "[tables]") {
+  // loading table: the recorded error bounds the error at random points
   const tangential_law engine(hertz, f, kappa);
   for (const std::size_t n : {5u, 9u, 17u}) {
     const auto t = tabulate_loading(engine, uniform_axis("zeta", 0, 0.002, n), uniform_axis("xi", -0.0008, 0.0008, 2 * n));
@@ -96,7 +99,8 @@ TEST_CASE("loading table: the recorded error bounds the error at random points",
   CHECK(worst_random_error(t4, exact4, 20000) <= t4.fx_error.absolute);
 }
 
-TEST_CASE("loading table: refinement reaches the target error", "[tables]") {
+TEST_CASE("loading table: refinement", "[tables]") {
+  // loading table: refinement reaches the target error
   const tangential_law engine(hertz, f, kappa);
   for (const double target : {1e-2, 1e-3}) {
     const auto t = tabulate_loading(engine, uniform_axis("zeta", 0, 0.002, 3), uniform_axis("xi", 0, 0.0008, 3),
@@ -110,7 +114,8 @@ TEST_CASE("loading table: refinement reaches the target error", "[tables]") {
                   model_error);
 }
 
-TEST_CASE("unloading table: Masing branches at the nodes", "[tables]") {
+TEST_CASE("unloading table: Masing branches", "[tables]") {
+  // unloading table: Masing branches at the nodes
   const tangential_law engine(hertz, f, kappa);
   const double xi_t = 0.0004;
   const auto t = tabulate_unloading(engine, uniform_axis("zeta", 0.0005, 0.002, 7), uniform_axis("xi", -xi_t, xi_t, 21), {xi_t});
@@ -123,7 +128,8 @@ TEST_CASE("unloading table: Masing branches at the nodes", "[tables]") {
                   invalid_parameter);
 }
 
-TEST_CASE("normal table: nodes exact, recorded errors bound random points", "[tables]") {
+TEST_CASE("normal table: error bounds", "[tables]") {
+  // normal table: nodes exact, recorded errors bound random points
   const auto t = tabulate_normal(hertz, uniform_axis("zeta", 0, 0.002, 11));
   std::mt19937_64 rng(7);
   std::uniform_real_distribution<double> uz(0, 0.002);
@@ -137,7 +143,8 @@ TEST_CASE("normal table: nodes exact, recorded errors bound random points", "[ta
   CHECK(t.force[10] == hertz.force(0.002));
 }
 
-TEST_CASE("formats: CSV values round-trip bit for bit, header and JSON carry the error", "[tables]") {
+TEST_CASE("formats: CSV round-trip and JSON", "[tables]") {
+  // formats: CSV values round-trip bit for bit, header and JSON carry the error
   const tangential_law engine(hertz, f, kappa);
   const auto t = tabulate_loading(engine, uniform_axis("zeta", 0, 0.002, 4), uniform_axis("xi", -0.0008, 0.0008, 5));
   const std::string csv = to_csv(t, {"R=5", "E=210000,nu=0.3", ""});

@@ -32,7 +32,8 @@ TEST_CASE("checked: micro-slip below an ulp of zeta", "[engine][checked]") {
   CHECK(std::abs(by_force.tangential_force - 1e-18 * f * law.force(zeta)) <= 1e-12 * f * law.force(zeta));
 }
 
-TEST_CASE("checked: turning points and a 1000-cycle fretting loop", "[engine][checked]") {
+TEST_CASE("checked: fretting loop of 1000 cycles", "[engine][checked]") {
+  // checked: turning points and a 1000-cycle fretting loop
   // The cycle at scaled units: force control back to ±Q exactly, 3 steps a quarter.
   const hertz_law law(1.0, 1.0);
   const tangential_law engine(law, 0.3, 1.5);

@@ -31,7 +31,8 @@ TEST_CASE("subnormal zeta then separation", "[engine][items]") {
   CHECK(st.dissipation > 0);
 }
 
-TEST_CASE("re-contact does not depend on where the path is cut", "[engine][items]") {
+TEST_CASE("re-contact independent of the cut", "[engine][items]") {
+  // re-contact does not depend on where the path is cut
   // Item 11: the straight segment from (−0.2, 0.1) to (0.5, 0.3) against the same segment with
   // a vertex where it crosses ζ = 0 (ξ = 0.1 + 0.2·2/7): the band formed on re-contact comes
   // from the part of the segment in contact only.
@@ -66,7 +67,8 @@ TEST_CASE("flat punch dissipation at large scale", "[engine][items]") {
   CHECK(st.dissipation == 0);
 }
 
-TEST_CASE("force control just below the sliding limit", "[engine][items]") {
+TEST_CASE("force control below the sliding limit", "[engine][items]") {
+  // force control just below the sliding limit
   // Item 14: the documented test is |F_x| < f F_z, so the largest double below f F_z is accepted
   // (and lands within 1e-12 f F_z of it); f F_z itself is refused.
   const tangential_law engine(law, f, kappa);

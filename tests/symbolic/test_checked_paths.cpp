@@ -134,12 +134,13 @@ void run_paths(const Law& law, bool check_tractions) {
 
 }  // namespace
 
-TEST_CASE("checked engine: 1000 random paths, Hertz (invariants, |Fx| <= f Fz, tractions, merge bound)",
-          "[checked][hertz]") {
+TEST_CASE("checked engine: Hertz paths", "[checked][hertz]") {
+  // checked engine: 1000 random paths, Hertz (invariants, |Fx| <= f Fz, tractions, merge bound)
   run_paths(hertz_law(115e9, 0.01), true);
 }
 
-TEST_CASE("checked engine: 1000 random paths, power law n = 1.5 and cone", "[checked][power]") {
+TEST_CASE("checked engine: power and cone paths", "[checked][power]") {
+  // checked engine: 1000 random paths, power law n = 1.5 and cone
   run_paths(power_law(115e9, 40.0, 1.5), false);
   run_paths(cone_law(115e9, 0.2), false);
 }

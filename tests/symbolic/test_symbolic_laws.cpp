@@ -58,8 +58,8 @@ double pressure_rate(const Law& law, double rr, double z) {
 DECLARE_FUNCTION_1P(g1)
 REGISTER_FUNCTION(g1, dummy())
 
-TEST_CASE("symbolic: the derivative identity dp/dzeta = E*/(pi sqrt(a^2 - r^2)) for any profile",
-          "[symbolic][monotone]") {
+TEST_CASE("symbolic: derivative identity", "[symbolic][monotone]") {
+  // symbolic: the derivative identity dp/dzeta = E*/(pi sqrt(a^2 - r^2)) for any profile
   // p(r;a) = (E*/π) ∫_r^a g1'(s)/√(s² − r²) ds (Sneddon; MDR form, docs/closed_forms.md §5). The lower
   // limit and the integrand do not depend on a, so ∂p/∂a = (E*/π) g1'(a)/√(a² − r²) (fundamental
   // theorem), and ζ = g1(a) gives dζ/da = g1'(a): whenever g1' > 0, ∂p/∂ζ is the flat increment.
@@ -76,7 +76,8 @@ TEST_CASE("symbolic: the derivative identity dp/dzeta = E*/(pi sqrt(a^2 - r^2)) 
   CHECK(certified_sign(sqrt(a - r)) == 0);
 }
 
-TEST_CASE("symbolic: Hertz dp/dzeta >= 0 from the closed form", "[symbolic][monotone][hertz]") {
+TEST_CASE("symbolic: Hertz dp/dzeta >= 0", "[symbolic][monotone][hertz]") {
+  // symbolic: Hertz dp/dzeta >= 0 from the closed form
   const ex radius = sqrt(R * zt);
   const ex p = 2 * E / (Pi * R) * sqrt(R * zt - r * r);  // hertz.hpp
   const ex dp = p.diff(zt);
@@ -95,7 +96,8 @@ TEST_CASE("symbolic: Hertz dp/dzeta >= 0 from the closed form", "[symbolic][mono
   }
 }
 
-TEST_CASE("symbolic: power law, general n: monotone profile, identity, and the code", "[symbolic][monotone][power]") {
+TEST_CASE("symbolic: power law general n", "[symbolic][monotone][power]") {
+  // symbolic: power law, general n: monotone profile, identity, and the code
   // g1 = κₙ c xⁿ: g1'(a) = n κₙ c a^{n−1} > 0 is certified for every n > 0.
   const ex profile = kn * c * pow(x, n);
   const ex slope = profile.diff(x).subs(x == a);
@@ -143,7 +145,8 @@ ex closed_pressure(int nn, const ex& cc) {
 }
 }  // namespace
 
-TEST_CASE("symbolic: n = 1 (cone), 2, 4: closed forms, dp/dzeta >= 0", "[symbolic][monotone][power][cone]") {
+TEST_CASE("symbolic: cone and n = 2 and 4", "[symbolic][monotone][power][cone]") {
+  // symbolic: n = 1 (cone), 2, 4: closed forms, dp/dzeta >= 0
   for (int nn : {1, 2, 4}) {
     INFO("n = " << nn);
     const ex root = sqrt(x * x - r * r);
@@ -225,8 +228,8 @@ int cover_nonnegative(double lo, double hi, int depth = 0) {
 }
 }  // namespace
 
-TEST_CASE("symbolic: rounded punch dzeta/da = G(a)/R and dp/dzeta >= 0 (interval cover of G > 0)",
-          "[symbolic][monotone][rounded-punch][interval]") {
+TEST_CASE("symbolic: rounded punch dp/dzeta >= 0", "[symbolic][monotone][rounded-punch][interval]") {
+  // symbolic: rounded punch dzeta/da = G(a)/R and dp/dzeta >= 0 (interval cover of G > 0)
   // Rational parametrisation of a > b: a = b(1 + τ²)/(1 − τ²), √(a² − b²) = 2bτ/(1 − τ²), θ = 2 atan τ.
   const possymbol tau("tau");
   const ex av = b * (1 + tau * tau) / (1 - tau * tau), sv = 2 * b * tau / (1 - tau * tau), th = 2 * atan(tau);
@@ -255,8 +258,8 @@ TEST_CASE("symbolic: rounded punch dzeta/da = G(a)/R and dp/dzeta >= 0 (interval
 
 #include <elfric/laws/tabulated.hpp>
 
-TEST_CASE("symbolic: tabulated law, dp/dzeta = E*/(pi sqrt(a^2 - r^2)) once a(zeta) does not decrease",
-          "[symbolic][monotone][tabulated]") {
+TEST_CASE("symbolic: tabulated dp/dzeta", "[symbolic][monotone][tabulated]") {
+  // symbolic: tabulated law, dp/dzeta = E*/(pi sqrt(a^2 - r^2)) once a(zeta) does not decrease
   // p(r;ζ) = (E*/π)∫_{ζ_r}^{ζ} ds/√(a(s)² − r²) with a(ζ_r) = r: the lower limit does not move with
   // ζ, so ∂p/∂ζ is the integrand at s = ζ, the flat increment (certified positive above). It needs
   // a(ζ) = F'(ζ)/(2E*) non-decreasing, i.e. F'' >= 0: F'' is linear on each cubic, and the
@@ -282,8 +285,8 @@ TEST_CASE("symbolic: tabulated law, dp/dzeta = E*/(pi sqrt(a^2 - r^2)) once a(ze
 
 // ---- ∫ p dA = F_z ---------------------------------------------------------------------------
 
-TEST_CASE("symbolic: integral of p over the disc equals F_z (Hertz, flat punch, n = 4, general n)",
-          "[symbolic][force]") {
+TEST_CASE("symbolic: integral of p is F_z", "[symbolic][force]") {
+  // symbolic: integral of p over the disc equals F_z (Hertz, flat punch, n = 4, general n)
   // F from ∫_0^a 2πr p dr with an antiderivative verified by differentiation (r ∈ [0, a]).
   const possymbol rr("r");
   auto disc_integral = [&](const ex& p_of_r, const ex& primitive) {
@@ -317,8 +320,8 @@ TEST_CASE("symbolic: integral of p over the disc equals F_z (Hertz, flat punch, 
 }
 
 
-TEST_CASE("symbolic: integral of p equals F_z to 28 digits (cone, n = 1/2, rounded punch)",
-          "[symbolic][force][digits]") {
+TEST_CASE("symbolic: integral of p to 28 digits", "[symbolic][force][digits]") {
+  // symbolic: integral of p equals F_z to 28 digits (cone, n = 1/2, rounded punch)
   const thirty_digits scope;
   const numeric tol = numeric(1, 10000000) * numeric(1, 100000000000) * numeric(1, 10000000000);  // 1e-28
   const numeric e_val = 1, pi = num(Pi);
@@ -371,8 +374,8 @@ TEST_CASE("symbolic: integral of p equals F_z to 28 digits (cone, n = 1/2, round
 #include <elfric/laws/cylinder.hpp>
 #include <elfric/laws/winkler.hpp>
 
-TEST_CASE("symbolic: cylinder (2D Hertz, lambda = a): dp/da >= 0 and the integral of p is P(a)",
-          "[symbolic][monotone][force][cylinder]") {
+TEST_CASE("symbolic: cylinder dp/da >= 0", "[symbolic][monotone][force][cylinder]") {
+  // symbolic: cylinder (2D Hertz, lambda = a): dp/da >= 0 and the integral of p is P(a)
   const ex p = E / (2 * R) * sqrt(a * a - r * r);  // cylinder.hpp
   const ex dp = p.diff(a);
   CHECK(certified_sign(on_area(dp, a)) == 1);
@@ -389,8 +392,9 @@ TEST_CASE("symbolic: cylinder (2D Hertz, lambda = a): dp/da >= 0 and the integra
                Catch::Matchers::WithinRel(to_double(p, {{E, 2.0e5}, {R, 0.05}, {a, aa}, {r, rho * aa}}), 1e-13));
 }
 
-TEST_CASE("symbolic: Winkler and brush (local laws): dp/dzeta = k_z for any profile, and the forces of the closed-form profiles",
-          "[symbolic][monotone][force][winkler][brush]") {
+TEST_CASE("symbolic: Winkler and brush", "[symbolic][monotone][force][winkler][brush]") {
+  // symbolic: Winkler and brush (local laws): dp/dzeta = k_z for any profile, and the forces of the
+  // closed-form profiles
   const possymbol kz("k_z");
   // p = k_z(ζ − g(r)) inside the contact, for an arbitrary profile g: ∂p/∂ζ = k_z > 0.
   const ex p = kz * (zt - g1(r));

@@ -65,8 +65,8 @@ exmap point(double ev, double rv, double av, double xv, double bv) {
 
 }  // namespace
 
-TEST_CASE("symbolic: rounded punch 2D, dp/da = (dP/da)/(pi sqrt(a^2 - x^2)) >= 0 from the closed form",
-          "[symbolic][monotone][rounded-punch-2d]") {
+TEST_CASE("symbolic: rounded punch 2D dp/da >= 0", "[symbolic][monotone][rounded-punch-2d]") {
+  // symbolic: rounded punch 2D, dp/da = (dP/da)/(pi sqrt(a^2 - x^2)) >= 0 from the closed form
   // The 2D derivative identity, read off the closed form itself: the ψ-terms give 2ψa/c and the
   // rest cancels exactly on the radicals (for x ≠ b, and at x = b with the 0·ln term dropped).
   const ex increment = load_rate / (Pi * c);
@@ -104,7 +104,8 @@ TEST_CASE("symbolic: rounded punch 2D, dp/da = (dP/da)/(pi sqrt(a^2 - x^2)) >= 0
   }
 }
 
-TEST_CASE("symbolic: rounded punch 2D, the integral of p is P(a)", "[symbolic][force][rounded-punch-2d]") {
+TEST_CASE("symbolic: rounded punch 2D integral", "[symbolic][force][rounded-punch-2d]") {
+  // symbolic: rounded punch 2D, the integral of p is P(a)
   // p vanishes where contact begins: at a = b (s = ψ = 0) inside the flat, at a = x beyond it.
   CHECK(normal(pressure_2d.subs(lst{a == b, s == 0, ang == 0})).is_zero());
   CHECK(normal(pressure_2d.subs(lst{a == x, c == 0})).is_zero());
@@ -144,8 +145,8 @@ TEST_CASE("symbolic: rounded punch 2D, the integral of p is P(a)", "[symbolic][f
   CHECK(abs(got / want - 1) < tol);
 }
 
-TEST_CASE("symbolic: reference depth, dzeta/dP = delta_1(a) > 0, so dp/dzeta >= 0 wherever dp/da >= 0",
-          "[symbolic][monotone][reference-depth]") {
+TEST_CASE("symbolic: reference depth dzeta/dP", "[symbolic][monotone][reference-depth]") {
+  // symbolic: reference depth, dzeta/dP = delta_1(a) > 0, so dp/dzeta >= 0 wherever dp/da >= 0
   // πE*δ₁ = 2 asinh(u) − k u/√(1 + u²), u = d/a > 0, k = E*(1/E* + χ) = 2 − m with m >= 0
   // (ν ∈ (−1, ½]): πE*δ₁ = 2h(u) + m u/√(1 + u²), h(u) = asinh u − u/√(1 + u²).
   // h(0) = 0 and h'(u) = u²/(1 + u²)^{3/2} >= 0 (certified), so h >= 0 and δ₁ > 0.
@@ -176,8 +177,8 @@ TEST_CASE("symbolic: reference depth, dzeta/dP = delta_1(a) > 0, so dp/dzeta >= 
 
 // ---- half-plane with a piecewise-linear slope: a sum of the laws above --------------------
 
-TEST_CASE("symbolic: half-plane table, dp/da = (dP/da)/(pi sqrt(a^2 - x^2)) by linearity, dP/da >= 0",
-          "[symbolic][monotone][half-plane]") {
+TEST_CASE("symbolic: half-plane table dp/da", "[symbolic][monotone][half-plane]") {
+  // symbolic: half-plane table, dp/da = (dP/da)/(pi sqrt(a^2 - x^2)) by linearity, dP/da >= 0
   // p, P and the equations that fix them are linear in the slope h'. A piecewise-linear slope
   // through (sₖ, h'ₖ) with segment slopes βₖ is h'(s) = h'(0) + β₀s + Σ_{j>=1} Dⱼ(s − sⱼ)₊,
   // Dⱼ = βⱼ − βⱼ₋₁: a wedge (h' = h'(0)), a cylinder (1/R = β₀) and rounded punches 2D

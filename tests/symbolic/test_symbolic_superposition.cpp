@@ -88,8 +88,8 @@ double evaluate(const Law& law, const ex& e, const exmap& extra = {}) {
 
 }  // namespace
 
-TEST_CASE("symbolic: Cattaneo-Mindlin loading from the band sums, F_x = f[F(zeta) - F(zeta*)]",
-          "[symbolic][superposition]") {
+TEST_CASE("symbolic: Cattaneo-Mindlin band sums", "[symbolic][superposition]") {
+  // symbolic: Cattaneo-Mindlin loading from the band sums, F_x = f[F(zeta) - F(zeta*)]
   // Normal step to ζ (one band w = 0), tangential step to ξ: the overwrite leaves w = f above ζ*.
   const std::vector<sym_band> bands{{0, 0}, {level1, f}};
   const ex front = front_for(bands, zt, xi, level1);
@@ -113,7 +113,8 @@ TEST_CASE("symbolic: Cattaneo-Mindlin loading from the band sums, F_x = f[F(zeta
   run(power_lw);
 }
 
-TEST_CASE("symbolic: the paper's eqs. (17)-(21) from a two-band superposition", "[symbolic][superposition][paper]") {
+TEST_CASE("symbolic: paper's eqs. 17-21", "[symbolic][superposition][paper]") {
+  // symbolic: the paper's eqs. (17)-(21) from a two-band superposition
   const possymbol xi1("xi1"), xi2("xi2");
   // (17): loading to ξ1 at ζ1 = ζ: one band w = f above ζ1*.
   const ex z1 = front_for({{0, 0}, {level1, f}}, zt, xi1, level1);
@@ -150,7 +151,8 @@ TEST_CASE("symbolic: the paper's eqs. (17)-(21) from a two-band superposition", 
   run(power_lw);
 }
 
-TEST_CASE("symbolic: Mindlin's xi(Q) for Hertz and its power-law analogue", "[symbolic][superposition][mindlin]") {
+TEST_CASE("symbolic: Mindlin's xi(Q)", "[symbolic][superposition][mindlin]") {
+  // symbolic: Mindlin's xi(Q) for Hertz and its power-law analogue
   const ex fx = f * (Fz(zt) - Fz(zt - xi / (f * kappa)));  // from the band sums (above)
   // Hertz: u = (1 − Q/(fP))^{1/3} ∈ (0, 1), so Q/(fP) = 1 − u³ and Mindlin's ξ = fκζ(1 − u²).
   const ex p_force = as_hertz(Fz(zt));
@@ -176,8 +178,8 @@ TEST_CASE("symbolic: Mindlin's xi(Q) for Hertz and its power-law analogue", "[sy
   }
 }
 
-TEST_CASE("symbolic: the cyclic energy from the band sums equals the general formula and Mindlin's",
-          "[symbolic][superposition][energy]") {
+TEST_CASE("symbolic: cyclic energy from band sums", "[symbolic][superposition][energy]") {
+  // symbolic: the cyclic energy from the band sums equals the general formula and Mindlin's
   const possymbol front("zeta_r");
   // Steady loop between ±ξ*, ξ* = fκ(ζ − ζ*). Reloading from −ξ*: w = −f on [ζ*, ζ_r], +f above.
   const ex amplitude = f * kappa * (zt - level1);

@@ -100,7 +100,8 @@ double compare(const std::vector<vec2>& vertices, int per_radius, double step, d
 }
 }  // namespace
 
-TEST_CASE("Square cells confirm the radial reference") {
+TEST_CASE("Square cells confirm radial reference") {
+  // Square cells confirm the radial reference
   // An L-shaped path: 0.6δ along x, then 0.6δ along y (the slip zone turns; tractions rotate).
   double cm_error = 0;
   const double worst = compare({{0.6 * delta, 0}, {0.6 * delta, 0.6 * delta}}, 8, 0.1, cm_error);

@@ -46,7 +46,8 @@ TEMPLATE_TEST_CASE("Vector bed Coulomb and dissipation", "", hertz_law, power_la
   }
 }
 
-TEST_CASE("Vector bed equals the scalar bed on collinear paths") {
+TEST_CASE("Vector bed equals the scalar bed") {
+  // Vector bed equals the scalar bed on collinear paths
   // The same springs along a direction at 50°: the vector segment reduces to the scalar
   // clip, so forces and dissipation agree to rounding (not bit for bit: norms are taken).
   const hertz_law law(1.0, 1.0);

@@ -34,7 +34,8 @@ spring_segment substepped(double h, vec2 u, double z0, double dz, vec2 dxi, doub
 }
 }  // namespace
 
-TEST_CASE("Vector spring segment against sub-stepping") {
+TEST_CASE("Vector spring against sub-stepping") {
+  // Vector spring segment against sub-stepping
   std::mt19937_64 rng(17);
   std::uniform_real_distribution<double> uni(-1, 1);
   const double fk = 0.25;
