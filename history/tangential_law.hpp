@@ -241,7 +241,8 @@ class tangential_law {
     if (lambda1 > lambda0) {
       const double width = lambda1 - lambda0;
       const double limit = f_ * kappa_ * width;
-      const double w = std::abs(dxi) <= limit ? dxi / (kappa_ * width) : std::copysign(f_, dxi);
+      // the clamp removes the rounding of κ·width where it is subnormal (ζ = 1e-310)
+      const double w = std::abs(dxi) <= limit ? std::clamp(dxi / (kappa_ * width), -f_, f_) : std::copysign(f_, dxi);
       rest = std::abs(dxi) <= limit ? 0.0 : dxi - std::copysign(limit, dxi);
       st.lambda = lambda0;  // after a separation λ may be stored negative; contact restarts at 0
       add_band(st, w, width, span_new);
@@ -303,11 +304,35 @@ class tangential_law {
   template <class S>
   void push_top(contact_state<S>& st, double level, double weight, double width, double span) const noexcept {
     auto& bands = st.bands;
+    if (level <= bands.back().level) {  // the top band is narrower than the spacing of doubles there
+      if (bands.size() == 1) {  // ... and it is the bottom band: the new band takes its place
+        bands.back().weight = weight;
+        st.top_width = width;
+        st.top_span = span;
+        return;
+      }
+      absorb_unresolved_top(st);
+    }
     if (bands.full()) merge_cheapest(st, level);
     const band& below = bands.back();
     bands.push_back({level, weight, 0, below.force_below + below.weight * below.force_span, 0});
     st.top_width = width;
     st.top_span = span;
+  }
+
+  /// The finalised top band is narrower than the spacing of doubles at its level (its width
+  /// was kept exactly, e.g. 1e-300 at λ = 1): a band above it would share its level. Its force
+  /// span is below the rounding of F there (≲ ε·λF'(λ)), so it joins the band below with the
+  /// span-weighted weight: F_x is unchanged to rounding, and the levels stay strictly increasing.
+  template <class S>
+  void absorb_unresolved_top(contact_state<S>& st) const noexcept {
+    auto& bands = st.bands;
+    const band top = bands.back();
+    bands.pop_back();
+    band& below = bands.back();
+    below.weight = merged_weight(below.weight, below.force_span, top.weight, top.force_span);
+    below.force_span += top.force_span;
+    below.merge_error += top.merge_error;
   }
 
   /// Merging keeps F_x now (span-weighted weight); the bound Σ|Δw_j|·span_j holds for every
@@ -388,7 +413,9 @@ class tangential_law {
     if (bands.back().level < lambda1) {  // within the top band: its width shrinks by the fall
       const double fall = st.lambda - lambda1;
       if (fall == 0) return 0;  // a pure tangential step: nothing to cut
-      st.top_width -= fall;
+      // A fall of at most half of λ is exact (Sterbenz), and so is the width it leaves; a larger
+      // fall carries ulp(λ), which can exceed the new width itself: measure it from the level.
+      st.top_width = lambda1 >= 0.5 * st.lambda ? st.top_width - fall : lambda1 - bands.back().level;
       st.top_span = force_drop(law_, lambda1, st.top_width);
       return kappa_ * bands.back().weight * fall;
     }
@@ -428,7 +455,7 @@ class tangential_law {
           const double rewritten = force_drop(law_, upper, depth);
           t.force_span = std::max(0.0, span - rewritten);  // a span is >= 0 but for rounding
           push_top(st, upper - depth, s * f_, above + depth, above_span + rewritten);
-          st.bands.back().merge_error = carried_error;
+          st.bands.back().merge_error += carried_error;  // a new band's is 0; a bottom band taken over keeps its own
           return 0;
         }
       }
@@ -670,8 +697,13 @@ class tangential_law {
   void check_invariants([[maybe_unused]] const contact_state<S>& st) const noexcept {
 #if defined(ELFRIC_CHECKED)
     const auto& bands = st.bands;
-    const auto fail = [](const char* what, std::size_t j) {
+    const auto fail = [&](const char* what, std::size_t j) {
       std::fprintf(stderr, "elfric: engine invariant violated: %s (band %zu)\n", what, j);
+      std::fprintf(stderr, "  lambda = %.17g, top_width = %.17g, top_span = %.17g (law: %.17g), F = %.17g\n", st.lambda,
+                   st.top_width, st.top_span, force_drop(law_, st.lambda, st.top_width), law_.force(st.lambda));
+      for (std::size_t i = 0; i < bands.size(); ++i)  // the whole state, to reproduce the step
+        std::fprintf(stderr, "  band %zu: level = %.17g, weight = %.17g, force_span = %.17g\n", i, bands[i].level,
+                     bands[i].weight, bands[i].force_span);
       std::abort();
     };
     if (bands.empty() || bands[0].level != 0) fail("the bottom band starts at 0", 0);

@@ -36,7 +36,7 @@ class cylinder_law {
 
   template <class T>
   [[nodiscard]] T force(T a) const noexcept {
-    return a > 0 ? T(force_coef_) * (a * a) : T(0);
+    return a > 0 ? T(force_coef_) * a * a : T(0);  // (coef·a)·a: a² alone underflows for a < 1e-154
   }
   template <class T>
   [[nodiscard]] T stiffness(T a) const noexcept {
@@ -56,7 +56,7 @@ class cylinder_law {
   [[nodiscard]] double force_difference(double a1, double a2) const noexcept {
     a1 = std::max(a1, 0.0);
     a2 = std::max(a2, 0.0);
-    return force_coef_ * ((a1 - a2) * (a1 + a2));
+    return force_coef_ * (a1 - a2) * (a1 + a2);  // left to right: the product alone can underflow
   }
   [[nodiscard]] double approach(double force) const noexcept {
     if (!(force > 0)) return std::isnan(force) ? force : 0.0;
@@ -70,7 +70,7 @@ class cylinder_law {
     x = std::abs(x);
     if (!(a2 > 0) || !(x < a2) || !(a1 > a2)) return pressure(x, a1) - pressure(x, a2);
     const double s1 = std::sqrt((a1 - x) * (a1 + x)), s2 = std::sqrt((a2 - x) * (a2 + x));
-    return pressure_coef_ * ((a1 - a2) * (a1 + a2)) / (s1 + s2);
+    return pressure_coef_ * (a1 - a2) * ((a1 + a2) / (s1 + s2));  // the ratio is O(1): no underflow
   }
   /// Approach of the surface point x = 0 relative to the axis point at depth d, both
   /// bodies (docs/closed_forms.md §3b summed with 1/E* = Σ(1 − νᵢ²)/Eᵢ, χ = Σ νᵢ(1 + νᵢ)/Eᵢ):
@@ -79,15 +79,15 @@ class cylinder_law {
   /// overflows for a > 1e154, where ζ ≈ P d/a is still finite.
   template <class T>
   [[nodiscard]] T reference_approach(T a, T depth, T lateral_compliance) const noexcept {
-    using std::sqrt;
+    using std::sqrt, std::asinh;  // std's for double, Boost.Multiprecision's (by ADL) for the reference type
     if (!(a > 0)) return T(0);
     const T u = depth / a;
     if (!(u < T(1))) {
       const T ratio = T(1) / (sqrt(T(1) + T(1) / (u * u)) + T(1));  // u/(√(1 + u²) + u)
       return T(2) * force(a) / T(std::numbers::pi) *
-             (detail::asinh_nonnegative(u) / T(modulus_) - lateral_compliance * ratio);
+             (asinh(u) / T(modulus_) - lateral_compliance * ratio);
     }
-    const T asinh_over_u = u > T(0) ? T(detail::asinh_nonnegative(u) / u) : T(1);
+    const T asinh_over_u = u > T(0) ? T(asinh(u) / u) : T(1);
     const T bracket = asinh_over_u / T(modulus_) - lateral_compliance / (sqrt(T(1) + u * u) + u);
     return T(2 * force_coef_) * a / T(std::numbers::pi) * depth * bracket;
   }

@@ -53,6 +53,23 @@ TEST_CASE("cylinder: spot values", "[cylinder]") {
 
 // docs/closed_forms.md §3b (checked there against a Flamant superposition to 1e-10): our closed
 // form (summed over both bodies) against the independent axis-strain integral of p.
+TEST_CASE("cylinder at subnormal forces", "[cylinder][extremes]") {
+  // F = (πE*/4R)a² where F is subnormal but a² alone would be too (a = 3e-162: a² is two
+  // multiples of the smallest double): the coefficient must multiply first. Reference in long
+  // double (15-bit exponent: a² is normal there). Found by the checked-build fuzz (issue 18).
+  const cylinder_law law(1.1e11, 0.01);
+  const long double coef = std::numbers::pi_v<long double> * 1.1e11L / (4 * 0.01L);
+  for (double a : {3.1434555694052576e-162, 1e-158, 7e-160}) {
+    const double width = 0.3 * a, lower = a - width;
+    const double force = static_cast<double>(coef * a * a);
+    const double drop = static_cast<double>(coef * ((long double)a - lower) * ((long double)a + lower));
+    INFO("a = " << a);
+    // rounded once to a subnormal: within one spacing of the smallest double (4.9e-324) and 1e-15 relative
+    CHECK(std::abs(law.force(a) - force) <= 1e-15 * force + 5e-324);
+    CHECK(std::abs(force_drop(law, a, width) - drop) <= 1e-15 * drop + 5e-324);
+  }
+}
+
 TEST_CASE("cylinder: Flamant axis integral", "[cylinder][reference-depth]") {
   // cylinder: reference approach equals the Flamant axis integral
   const double e1 = 2.0, nu1 = 0.3, e2 = 0.7, nu2 = 0.45;

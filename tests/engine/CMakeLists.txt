@@ -11,7 +11,7 @@ catch_discover_tests(elfric_engine_tests TEST_SPEC "[long]" TEST_PREFIX "engine.
                      PROPERTIES LABELS long)
 
 # The same engine with its invariant checks compiled in (issue 18, item 19).
-add_executable(elfric_engine_checked_tests test_checked_items.cpp)
+add_executable(elfric_engine_checked_tests test_checked_items.cpp test_fuzz.cpp)
 target_link_libraries(elfric_engine_checked_tests PRIVATE elfric::elfric Catch2::Catch2WithMain)
 target_compile_options(elfric_engine_checked_tests PRIVATE ${ELFRIC_WARNINGS})
 target_compile_definitions(elfric_engine_checked_tests PRIVATE ELFRIC_CHECKED=1)
