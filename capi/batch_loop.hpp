@@ -36,11 +36,6 @@ struct batch_arrays {
   std::size_t fx_stride;
 };
 
-inline const double& element_at(const double* base, std::size_t stride, std::size_t i) noexcept {
-  return *reinterpret_cast<const double*>(reinterpret_cast<const unsigned char*>(base) +
-                                          i * (stride ? stride : sizeof(double)));
-}
-
 /// The same exception type, its message prefixed with the contact's index.
 [[noreturn]] inline void rethrow_at(std::size_t i) {
   const auto at = [i](const std::exception& e) { return fmt::format("contact {}: {}", i, e.what()); };
@@ -87,16 +82,16 @@ template <std::size_t N, class Engine>
 void step_batch_loop(const Engine& engine, [[maybe_unused]] elfric_control control, std::size_t n, const batch_arrays& a,
                      std::uint64_t tag, std::size_t& stepped) {
   using Law = std::decay_t<decltype(engine.law())>;
+  if (n == 0) return;  // the host's pointers may then be null: no view of them is formed
+  const auto stride = [](std::size_t s) { return static_cast<std::ptrdiff_t>(s ? s : sizeof(double)); };
+  double unwanted = 0;  // F_x not asked for: every contact writes this one double (stride 0)
+  const strided<double> fx = a.fx ? strided<double>(a.fx, stride(a.fx_stride)) : strided<double>(&unwanted, 0);
+  const strided<fixed_state<N>> states(&payload<N>(a.states), static_cast<std::ptrdiff_t>(a.state_stride));
+  const strided<const double> u(a.u, stride(a.u_stride)), v(a.v, stride(a.v_stride));
   if constexpr (Law::has_finite_approach) {
     if (control != ELFRIC_FORCE) {
-      const auto stride = [](std::size_t s) { return static_cast<std::ptrdiff_t>(s ? s : sizeof(double)); };
-      double unwanted = 0;  // F_x not asked for: every contact writes this one double (stride 0)
-      const strided<double> fx = a.fx ? strided<double>(a.fx, stride(a.fx_stride)) : strided<double>(&unwanted, 0);
-      const strided<fixed_state<N>> states(&payload<N>(a.states), static_cast<std::ptrdiff_t>(a.state_stride));
       try {
-        step_batch(checked_engine<N, Engine>{engine, tag, stepped}, n, states,
-                   strided<const double>(a.u, stride(a.u_stride)), strided<const double>(a.v, stride(a.v_stride)),
-                   batch_outputs{fx});
+        step_batch(checked_engine<N, Engine>{engine, tag, stepped}, n, states, u, v, batch_outputs{fx});
       } catch (...) {
         rethrow_at(stepped);
       }
@@ -104,13 +99,10 @@ void step_batch_loop(const Engine& engine, [[maybe_unused]] elfric_control contr
     }
   }
   for (std::size_t i = 0; i < n; ++i) {
-    void* block = a.states + i * a.state_stride;
-    const double u = element_at(a.u, a.u_stride, i), v = element_at(a.v, a.v_stride, i);
     try {
-      fixed_state<N>& st = payload<N>(block);
-      check_block_of(st, tag);
-      engine.step_force(st, u, v);
-      if (a.fx) *const_cast<double*>(&element_at(a.fx, a.fx_stride, i)) = st.tangential_force;
+      check_block_of(states[i], tag);
+      engine.step_force(states[i], u[i], v[i]);
+      fx[i] = states[i].tangential_force;
     } catch (...) {
       rethrow_at(i);
     }

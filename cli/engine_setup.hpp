@@ -18,14 +18,12 @@
 namespace elfric::cli {
 
 // f and κ are 0 or normal doubles: a denormal κ or f makes ξ/(fκ) overflow (Fx = NaN).
-inline void check_friction(double f) {
-  if (!(f == 0 || (f >= std::numeric_limits<double>::min() && std::isfinite(f))))
-    throw input_error(fmt::format("--friction = {} must be 0 or a finite number >= 2.2e-308", f));
-}
+/// f and κ by the engine's own rules (laws/errors.hpp, as tangential_law's constructor applies
+/// them), checked before any file is read; the message names the option.
+inline void check_friction(double f) { detail::require_zero_or_normal("tangential law", "--friction", f); }
 
 inline void check_kappa(const std::optional<double>& kappa) {
-  if (kappa && !(*kappa >= std::numeric_limits<double>::min() && std::isfinite(*kappa)))
-    throw input_error(fmt::format("--kappa = {} must be finite and >= 2.2e-308 (a normal double > 0)", *kappa));
+  if (kappa) detail::require_normal_positive("tangential law", "--kappa", *kappa);
 }
 
 inline path_control parse_control(const std::string& control) {

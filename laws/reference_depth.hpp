@@ -128,8 +128,9 @@ class with_reference_depth {
   /// δ₁(a) = dζ/dP (asinh and d/√(a² + d²) without overflow of (d/a)² at the smallest a).
   template <class T>
   [[nodiscard]] T flat_compliance(T a) const noexcept {
+    using std::asinh;  // std's for double, Boost.Multiprecision's (by ADL) for the reference type
     const T u = T(d_) / a;
-    return (T(2) * detail::asinh_nonnegative(u) * T(inv_e_) - T(inv_e_ + chi_) * detail::over_hypot_one(u)) /
+    return (T(2) * asinh(u) * T(inv_e_) - T(inv_e_ + chi_) * detail::over_hypot_one(u)) /
            T(std::numbers::pi);
   }
 

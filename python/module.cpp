@@ -234,12 +234,8 @@ py_contact contact_unpickle(std::shared_ptr<const py_engine> engine, const std::
   return c;
 }
 
-/// An ndarray of a table axis's nodes.
-array nodes_of(const axis& a) {
-  array out(static_cast<py::ssize_t>(a.size()));
-  std::copy(a.nodes().begin(), a.nodes().end(), out.mutable_data());
-  return out;
-}
+/// A copy of a column as an ndarray (pybind11 copies the data when no base object owns it).
+array array_of(const std::vector<double>& v) { return array(static_cast<py::ssize_t>(v.size()), v.data()); }
 
 axis axis_of(const array& nodes, const char* name) {
   if (nodes.ndim() != 1) throw std::invalid_argument(fmt::format("{} must be a 1-D array of nodes", name));
@@ -255,11 +251,9 @@ py::dict error_dict(const interpolation_error& e) {
 /// A surface table as ndarrays: Fx and stick radius c with one row per zeta node.
 py::dict surface_dict(const surface_table& t) {
   const std::vector<py::ssize_t> shape{static_cast<py::ssize_t>(t.zeta.size()), static_cast<py::ssize_t>(t.xi.size())};
-  array fx(shape), stick(shape);
-  std::copy(t.fx.begin(), t.fx.end(), fx.mutable_data());
-  std::copy(t.stick.begin(), t.stick.end(), stick.mutable_data());
   py::dict d;
-  d["zeta"] = nodes_of(t.zeta), d["xi"] = nodes_of(t.xi), d["Fx"] = fx, d["c"] = stick;
+  d["zeta"] = array_of(t.zeta.nodes()), d["xi"] = array_of(t.xi.nodes());
+  d["Fx"] = array(shape, t.fx.data()), d["c"] = array(shape, t.stick.data());
   d["Fx_error"] = error_dict(t.fx_error), d["c_error"] = error_dict(t.stick_error);
   return d;
 }
@@ -281,14 +275,9 @@ py::dict tangential_table(const py_engine& engine, const array& zeta, const arra
 /// tables/normal_table.hpp: F_z, a and dF_z/dzeta at the nodes, with their interpolation errors.
 py::dict normal_table_dict(const py_law& law, const array& zeta) {
   const normal_table t = std::visit([&](const auto& l) { return tabulate_normal(l, axis_of(zeta, "zeta")); }, law.law);
-  const auto column = [](const std::vector<double>& v) {
-    array out(static_cast<py::ssize_t>(v.size()));
-    std::copy(v.begin(), v.end(), out.mutable_data());
-    return out;
-  };
   py::dict d;
-  d["zeta"] = nodes_of(t.zeta), d["Fz"] = column(t.force), d["a"] = column(t.contact_radius),
-  d["stiffness"] = column(t.stiffness);
+  d["zeta"] = array_of(t.zeta.nodes()), d["Fz"] = array_of(t.force), d["a"] = array_of(t.contact_radius),
+  d["stiffness"] = array_of(t.stiffness);
   d["Fz_error"] = error_dict(t.force_error), d["a_error"] = error_dict(t.radius_error),
   d["stiffness_error"] = error_dict(t.stiffness_error);
   return d;

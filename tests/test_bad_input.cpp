@@ -44,7 +44,7 @@ TEST_CASE("hertz: bad radius and modulus", "[bad-input]") {
                "hertz: effective modulus E* = 0, but must be finite and > 0", "effective modulus E*");
 }
 
-TEST_CASE("power, cone, flat punch: bad parameters", "[bad-input]") {
+TEST_CASE("power law, cone and flat punch: bad input", "[bad-input]") {
   check_throws([] { power_law(1.0, 1.0, 0.0); }, "power: exponent n = 0, but must be finite and > 0", "exponent n");
   check_throws([] { power_law(1.0, 1.0, -2.0); }, "power: exponent n = -2, but must be finite and > 0", "exponent n");
   check_throws([] { power_law(1.0, not_a_number, 2.0); }, "power: coefficient c = nan, but must be finite and > 0",

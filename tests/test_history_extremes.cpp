@@ -55,7 +55,8 @@ TEST_CASE("f -> 0 and f = 1e6", "[history][extremes]") {
   CHECK_THAT(st.tangential_force, WithinRel(1e-3 * law.stiffness(0.5) / kappa, 1e-8));
 }
 
-TEST_CASE("The onset of gross slip (zeta* -> 0)", "[history][extremes]") {
+TEST_CASE("onset of gross slip", "[history][extremes]") {
+  // The onset of gross slip: the stick level zeta* -> 0.
   const double f = 0.3, zeta = 0.5;
   const tangential_law engine(law, f, kappa);
   const double limit = f * kappa * zeta;

@@ -50,7 +50,8 @@ TEST_CASE("hertz: spot values", "[spot][hertz]") {
 }
 
 // Sneddon 1965 / Popov & Heß 2015 ch. 3: n = 2, c = 1/(2R) is the paraboloid.
-TEST_CASE("power law n = 2, c = 1/(2R) equals Hertz", "[spot][power]") {
+TEST_CASE("power law n = 2 is Hertz", "[spot][power]") {
+  // A power law of exponent n = 2 and c = 1/(2R) is Hertz's paraboloid, to rounding.
   const double e_star = 3.5, radius = 0.7;
   const hertz_law hertz(e_star, radius);
   const power_law power(e_star, 1 / (2 * radius), 2.0);

@@ -46,17 +46,6 @@ T x_minus_sin(T x) noexcept {
   return sum;
 }
 
-/// asinh(u) = ln(u + √(u² + 1)) (Abramowitz & Stegun 1964, Handbook of Mathematical Functions, eq. 4.6.20)
-/// for u >= 0 in any scalar: log u + log(1 + √(1 + 1/u²)) above 1 (u² would overflow
-/// for u > 1e154), log1p(u + u²/(1 + √(1 + u²))) below (log(u + √(1 + u²)) loses the digits of u
-/// to the rounding of 1 + u: 1e-10 relative at u = 1e-6).
-template <class T>
-T asinh_nonnegative(T u) noexcept {
-  using std::log, std::log1p, std::sqrt;
-  if (u > T(1)) return log(u) + log(T(1) + sqrt(T(1) + T(1) / (u * u)));
-  return log1p(u + u * u / (T(1) + sqrt(T(1) + u * u)));
-}
-
 /// u/√(1 + u²) for u >= 0 without overflow of u².
 template <class T>
 T over_hypot_one(T u) noexcept {

@@ -37,7 +37,9 @@ assert len(pts) >= 400, f"rigid Coulomb drawn through {len(pts)} points"
 x0, x1 = pts[0][0], pts[-1][0]
 flat = [p for p in pts if abs(p[1] - pts[0][1]) < 0.02]   # psi_out = 0 below the kink
 kink = 0 + 6 * (flat[-1][0] - x0) / (x1 - x0)            # the plotted range is [0, 6]
-assert abs(kink - 4 * chi) < 0.02, f"kink at psi_in = {kink}, 4 chi = {4 * chi}"
+# the kink is a sample of its own; reading it back costs the SVG's 0.01 px rounding and the 0.02 px
+# flatness test above, about 1e-4 in psi_in on this plot (measured: 1e-4): 2e-3 leaves a margin
+assert abs(kink - 4 * chi) < 2e-3, f"kink at psi_in = {kink}, 4 chi = {4 * chi}"
 print(f"rigid Coulomb: {len(pts)} points, kink at psi_in = {kink:.4f} (4 chi = {4 * chi:.4f})")
 PY
 fi

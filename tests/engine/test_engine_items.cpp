@@ -97,7 +97,7 @@ TEST_CASE("force control far from xi = 0", "[engine][items]") {
   }
 }
 
-TEST_CASE("merged weights, tiny scales, f = 0", "[engine][items]") {
+TEST_CASE("merged weights at tiny scales and f = 0", "[engine][items]") {
   // Item 18. (a) merged weights stay within [−f, f] on fixed_state<4>; (b) error_bound does not
   // underflow at force scales near 1e-204 (s1·s2 was formed first) and bounds the error there;
   // (d) with f = 0 a sliding contact has no stick zone (stick = 0, not 1).
