@@ -51,7 +51,14 @@ struct history_options {
 };
 
 template <NormalLaw Law>
+class vector_tangential_law;
+
+template <NormalLaw Law>
 class tangential_law {
+  // The two-component engine reuses the walk, merge and dissipation algebra (vector_tangential_law.hpp).
+  template <NormalLaw L>
+  friend class vector_tangential_law;
+
  public:
   tangential_law(Law law, double friction_coefficient, double compliance_ratio,
                  history_options options = {})

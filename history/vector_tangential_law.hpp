@@ -1,0 +1,412 @@
+// SPDX-License-Identifier: MIT
+// The two-component history engine: a stack of vector bands, the scalar engine's step generalised to rotating slip (docs/vector.md, "The fast engine").
+//
+// Sources: Jäger 2003 IJSS 40 (the reduced model: F = Σ w_j [F_z(λ_{j+1}) − F_z(λ_j)]);
+// Mindlin & Deresiewicz 1953 J. Appl. Mech. 20 (load histories, slip from the edge inwards);
+// Walton 1993 Mech. Mater. 16 (no slip while |dξ| <= fκ dζ: F = ∫ k_t dξ, exact here).
+//
+// A step is a straight segment in (ζ, ξ), ξ ∈ R². Material touching during the step gets
+// w = Δξ/(κΔλ) when |·| <= f (no slip: exact), else w = f Δξ/|Δξ| and the rest of Δξ goes to
+// the top; when λ falls the bands above are cut and what they carried joins Δξ; the rest
+// R of Δξ is taken up at the top: the springs above a level λ* are set on the Coulomb cone
+// in one direction ê (weight f ê), with λ*, ê the first solution below λ of
+//     R/κ + ∫_{λ*}^{λ} w_old = f (λ − λ*) ê,
+// i.e. the spring at λ* moves rigidly with Δξ and just reaches the cone. Within a band the
+// left side is linear in λ*, so λ* is a root of a quadratic; with every vector collinear
+// the quadratic factorises and the walk is the scalar engine's overwrite, operation for
+// operation, so that on paths along x the state, F and the dissipation are the scalar
+// engine's to the last bit. Dissipation: the scalar engine's exact work of the segment for
+// the memory and Δξ projected on the slip direction ê (>= 0 spring by spring; 0 when
+// nothing slips; the work of the springs' slip along ê at their end force).
+#pragma once
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <limits>
+#include <utility>
+
+#include <fmt/format.h>
+
+#include <elfric/history/tangential_law.hpp>
+#include <elfric/history/vec2.hpp>
+#include <elfric/history/vector_bands.hpp>
+#include <elfric/laws/errors.hpp>
+#include <elfric/laws/law_access.hpp>
+#include <elfric/laws/normal_law.hpp>
+
+namespace elfric {
+
+/// What a two-component step did.
+struct vector_step_result {
+  step_regime regime;
+  vec2 sliding;  ///< rigid sliding of the whole contact in this step (ξ units), gross slip only
+};
+
+template <NormalLaw Law>
+class vector_tangential_law {
+ public:
+  /// Same parameters and checks as tangential_law (no merge tolerance: a fixed stack merges
+  /// its cheapest pair only when full, as the scalar engine does with δ = 0).
+  vector_tangential_law(Law law, double friction_coefficient, double compliance_ratio, bool track_dissipation = true)
+      : scalar_(std::move(law), friction_coefficient, compliance_ratio, history_options{0, track_dissipation}) {}
+
+  [[nodiscard]] const Law& law() const noexcept { return scalar_.law(); }
+  [[nodiscard]] double friction_coefficient() const noexcept { return scalar_.friction_coefficient(); }
+  [[nodiscard]] double compliance_ratio() const noexcept { return scalar_.compliance_ratio(); }
+  /// The scalar engine with the same law and coefficients (the collinear reference).
+  [[nodiscard]] const tangential_law<Law>& scalar() const noexcept { return scalar_; }
+
+  /// Displacement control: the straight segment from the current (ζ, ξ) to (ζ1, ξ1).
+  /// Throws invalid_parameter for a non-finite ζ1 or ξ1 (or one whose F_z or Δξ overflows);
+  /// a refused step leaves the state alone.
+  template <class S>
+  vector_step_result step(vector_contact_state<S>& st, double zeta1, vec2 xi1) const
+    requires(Law::has_finite_approach)
+  {
+    if (!std::isfinite(zeta1)) throw invalid_parameter("displacement control", "zeta", zeta1, "finite");
+    if (!std::isfinite(xi1.x) || !std::isfinite(xi1.x - st.xi.x))
+      throw invalid_parameter("displacement control", "xi_x", xi1.x, "finite, and finitely far from the current xi");
+    if (!std::isfinite(xi1.y) || !std::isfinite(xi1.y - st.xi.y))
+      throw invalid_parameter("displacement control", "xi_y", xi1.y, "finite, and finitely far from the current xi");
+    return advance(st, zeta1, xi1, in_contact_part(st, zeta1, xi1 - st.xi));
+  }
+  template <class S>
+  vector_step_result step_normal(vector_contact_state<S>& st, double zeta1) const
+    requires(Law::has_finite_approach)
+  {
+    return step(st, zeta1, st.xi);
+  }
+  template <class S>
+  vector_step_result step_tangential(vector_contact_state<S>& st, vec2 xi1) const
+    requires(Law::has_finite_approach)
+  {
+    return step(st, st.lambda, xi1);
+  }
+
+  template <class S>
+  [[nodiscard]] double normal_force(const vector_contact_state<S>& st) const noexcept {
+    return scalar_.law_.force(st.lambda);
+  }
+
+ private:
+  // ---- the walk down the stack -------------------------------------------------------------
+
+  /// Where the rest of a step is taken up: the top `above` of the memory and band `index`
+  /// down to `depth` below `upper` are rewritten with weight f·direction.
+  struct front {
+    enum kind_t { inside, whole, nothing } kind;
+    std::size_t index;  ///< the band the front lies in (kind == inside)
+    double upper;       ///< the top of that band
+    double depth;       ///< the front's depth below `upper`
+    double span;        ///< that band's force span before the rewrite
+    double above, above_span;  ///< width and force span of the bands above `upper`
+    vec2 direction;     ///< ê, |ê| = 1
+    double sliding;     ///< gross slip (kind == whole)
+  };
+
+  /// Walks bands [0, count) from `upper` down; the first has the given extent and span, and
+  /// a width `above` over it already slides with weight f·rest/|rest| (new material). Reads
+  /// the state only.
+  template <class S>
+  front locate(const S& bands, std::size_t count, double upper, double first_extent, double first_span, double above,
+               vec2 rest) const noexcept {
+    const double f = scalar_.f_, kappa = scalar_.kappa_;
+    // P = R + κ ∫_{upper}^{λ} w_old = e (fκ·above + remaining) + e⊥ perp, e = R/|R|: in the
+    // collinear case perp stays 0 and `remaining` is the scalar engine's.
+    const double n = norm(rest);
+    const vec2 e{rest.x / n, rest.y / n}, e_perp{-e.y, e.x};
+    double remaining = n, perp = 0, above_span = 0;
+    const double tol = tangential_law<Law>::walk_rounding * n;
+    for (std::size_t j = count; j-- > 0;) {
+      const vector_band& t = bands[j];
+      const bool first = j + 1 == count;
+      const double extent = first ? first_extent : upper - t.level;
+      const double span = first ? first_span : t.force_span;
+      const double along = dot(e, t.weight), across = dot(e_perp, t.weight);
+      const double room = kappa * (f - along);
+      if (perp == 0 && across == 0) {  // collinear: the quadratic factorises; the scalar walk
+        if (room * extent > remaining + tol) {
+          const double depth = remaining / room;
+          if (!(depth > 0) && above == 0) return {front::nothing, 0, 0, 0, 0, 0, 0, e, 0};
+          if (depth < extent) return {front::inside, j, upper, depth, span, above, above_span, e, 0};
+        }
+        remaining = std::max(0.0, remaining - room * extent);
+        if (remaining <= tol) remaining = 0;  // the slip ends at this band's bottom (a turning point)
+      } else {
+        const vec2 p = (f * kappa * above + remaining) * e + perp * e_perp;
+        const vec2 slope = kappa * t.weight;
+        const double r0 = f * kappa * above, rate = f * kappa;
+        // g(x) = fκ(above + x) − |P + κw x| does not decrease with depth x (|w| <= f): the
+        // front is the first x with g = 0, inside this band when g(extent) > 0
+        if (r0 + rate * extent - norm(p + extent * slope) > tol) {
+          const double depth = std::min(root(p, slope, r0, rate, extent), extent);
+          if (!(depth > 0) && above == 0) return {front::nothing, 0, 0, 0, 0, 0, 0, e, 0};
+          if (depth < extent) {
+            const vec2 l = p + depth * slope;
+            const double ln = norm(l);
+            return {front::inside, j, upper, depth, span, above, above_span, ln > 0 ? (1 / ln) * l : e, 0};
+          }
+        }
+        remaining -= room * extent;
+        perp += kappa * dot(e_perp, t.weight) * extent;
+      }
+      above += extent;
+      above_span += span;
+      upper = t.level;
+    }
+    if (perp == 0) return {front::whole, 0, 0, 0, 0, above, above_span, e, remaining};
+    const vec2 p = (f * kappa * above + remaining) * e + perp * e_perp;
+    const double pn = norm(p);
+    return {front::whole, 0, 0, 0, 0, above, above_span, (1 / pn) * p, std::max(0.0, pn - f * kappa * above)};
+  }
+
+  /// The smallest x in [0, extent] with |p + slope·x| = r0 + rate·x, |slope| <= rate, |p| >= r0
+  /// (but for rounding): the root of a quadratic, scaled to O(1) and in the stable form.
+  static double root(vec2 p, vec2 slope, double r0, double rate, double extent) noexcept {
+    const double pn = norm(p), sn = norm(slope) * extent, rt = rate * extent;
+    const double unit = std::max(pn, r0 + rt);
+    const vec2 ps = (1 / unit) * p, ss = (extent / unit) * slope;
+    const double a = r0 / unit, b = rt / unit, psn = pn / unit, ssn = sn / unit;
+    // h(t) = (a + bt)² − |ps + ss t|² = c2 t² + c1 t + c0, x = t·extent
+    const double c2 = (b - ssn) * (b + ssn), c1 = 2 * (a * b - dot(ps, ss)), c0 = std::min(0.0, (a - psn) * (a + psn));
+    const double disc = std::sqrt(std::max(0.0, c1 * c1 - 4 * c2 * c0));
+    double t;
+    if (c1 >= 0) t = c1 + disc > 0 ? -2 * c0 / (c1 + disc) : 0.0;
+    else t = c2 > 0 ? (disc - c1) / (2 * c2) : 1.0;
+    return std::clamp(t, 0.0, 1.0) * extent;
+  }
+
+  /// What cutting the memory at λ1 <= λ keeps: bands [0, count), the top one of the given
+  /// extent and force span, and what the cut part carried, κ ∫_{λ1}^{λ} w. The scalar cut().
+  struct cut_plan {
+    std::size_t count;
+    double extent, span;
+    vec2 carried;
+  };
+  template <class S>
+  cut_plan plan_cut(const vector_contact_state<S>& st, double lambda1) const noexcept {
+    const Law& law = scalar_.law_;
+    const double kappa = scalar_.kappa_;
+    const auto& bands = st.bands;
+    std::size_t j = bands.size();
+    if (bands[j - 1].level < lambda1) {  // within the top band: its width shrinks by the fall
+      const double fall = st.lambda - lambda1;
+      if (fall == 0) return {j, st.top_width, st.top_span, {}};
+      const double extent = st.top_width - fall;
+      return {j, extent, force_drop(law, lambda1, extent), kappa * bands[j - 1].weight * fall};
+    }
+    vec2 carried = kappa * bands[j - 1].weight * st.top_width;
+    double upper = bands[j - 1].level;
+    --j;
+    while (bands[j - 1].level >= lambda1) {
+      carried += kappa * bands[j - 1].weight * (upper - bands[j - 1].level);
+      upper = bands[j - 1].level;
+      --j;
+    }
+    const double extent = lambda1 - bands[j - 1].level;
+    return {j, extent, force_drop(law, lambda1, extent), carried + kappa * bands[j - 1].weight * (upper - lambda1)};
+  }
+  template <class S>
+  vec2 cut(vector_contact_state<S>& st, double lambda1) const noexcept {
+    const cut_plan c = plan_cut(st, lambda1);
+    while (st.bands.size() > c.count) st.bands.pop_back();
+    st.top_width = c.extent;
+    st.top_span = c.span;
+    return c.carried;
+  }
+
+  /// The slip direction ê of the step to (λ1, Δξ) before it is taken (for the dissipation),
+  /// turned into the half plane x > 0 (or y > 0 on the y axis): (1, 0) on paths along ±x.
+  template <class S>
+  vec2 slip_direction(const vector_contact_state<S>& st, double lambda1, vec2 dxi) const noexcept {
+    const double f = scalar_.f_, kappa = scalar_.kappa_;
+    vec2 d{1, 0};
+    if (!st.bands.empty() && lambda1 > 0) {
+      const double lambda0 = st.lambda;
+      if (lambda1 > lambda0) {
+        const double width = lambda1 - lambda0, n = norm(dxi), limit = f * kappa * width;
+        if (n > limit) {
+          const vec2 e{dxi.x / n, dxi.y / n};
+          d = locate(st.bands, st.bands.size(), lambda0, st.top_width, st.top_span, width, dxi - limit * e).direction;
+        }
+      } else {
+        const cut_plan c = plan_cut(st, lambda1);
+        const vec2 rest = dxi + c.carried;
+        if (rest.x != 0 || rest.y != 0) d = locate(st.bands, c.count, lambda1, c.extent, c.span, 0.0, rest).direction;
+      }
+    } else if (dxi.x != 0 || dxi.y != 0) {
+      const double n = norm(dxi);
+      d = {dxi.x / n, dxi.y / n};
+    }
+    return d.x < 0 || (d.x == 0 && d.y < 0) ? -d : d;
+  }
+
+  /// The memory seen along a unit direction d: scalar bands of weight w·d, read in place.
+  template <class S>
+  struct projected_bands {
+    const S* bands = nullptr;
+    vec2 d{};
+    [[nodiscard]] bool empty() const noexcept { return bands->empty(); }
+    [[nodiscard]] std::size_t size() const noexcept { return bands->size(); }
+    band operator[](std::size_t i) const noexcept {
+      const vector_band& b = (*bands)[i];
+      return {b.level, dot(b.weight, d), 0, 0, 0};
+    }
+  };
+  template <class S>
+  double dissipation(const vector_contact_state<S>& st, double lambda1, vec2 dxi) const noexcept {
+    const vec2 d = slip_direction(st, lambda1, dxi);
+    contact_state<projected_bands<S>> view{};
+    view.lambda = st.lambda;
+    view.bands = {&st.bands, d};
+    return scalar_.segment_dissipation(view, lambda1, dot(dxi, d));
+  }
+
+  // ---- the segment ------------------------------------------------------------------------
+
+  template <class S>
+  static vec2 in_contact_part(const vector_contact_state<S>& st, double zeta1, vec2 dxi) noexcept {
+    if (!st.bands.empty() || !(st.lambda < 0) || !(zeta1 > 0)) return dxi;
+    const double share = zeta1 / (zeta1 - st.lambda);
+    return {dxi.x * share, dxi.y * share};
+  }
+
+  template <class S>
+  vector_step_result advance(vector_contact_state<S>& st, double lambda1, vec2 xi1, vec2 dxi) const {
+    const Law& law = scalar_.law_;
+    const double f = scalar_.f_, kappa = scalar_.kappa_;
+    const double lambda0 = st.bands.empty() ? 0.0 : st.lambda;
+    const double span_new = lambda1 > lambda0 ? force_drop(law, lambda1, lambda1 - lambda0) : 0.0;
+    if (!std::isfinite(span_new) || !std::isfinite(dxi.x) || !std::isfinite(dxi.y))
+      throw invalid_parameter(law.name(), "lambda", lambda1, "a load parameter with a finite force and slip");
+    const double work = scalar_.track_ ? std::max(0.0, dissipation(st, lambda1, dxi)) : 0.0;
+    if (!std::isfinite(st.dissipation + work))
+      throw model_error(fmt::format("{}: the dissipation of the step to lambda = {} overflows", law.name(), lambda1));
+    st.dissipation += work;
+    if (!(lambda1 > 0)) {  // every spring leaves: the memory is gone
+      st.bands.clear();
+      st.top_width = st.top_span = 0;
+      st.lambda = lambda1;
+      st.xi = xi1;
+      st.tangential_force = {};
+      return {step_regime::separated, {}};
+    }
+    vec2 rest;  // the part of Δξ the memory must take up by slip
+    if (lambda1 > lambda0) {
+      const double width = lambda1 - lambda0;
+      const double limit = f * kappa * width;
+      const double n = norm(dxi);
+      vec2 w;
+      if (n <= limit) {
+        const double k = kappa * width;
+        w = {dxi.x / k, dxi.y / k};
+      } else {
+        const vec2 e{dxi.x / n, dxi.y / n};
+        w = f * e;
+        rest = dxi - limit * e;
+      }
+      st.lambda = lambda0;  // after a separation λ may be stored negative; contact restarts at 0
+      add_band(st, w, width, span_new);
+    } else {
+      rest = dxi + cut(st, lambda1);
+    }
+    st.lambda = lambda1;
+    st.xi = xi1;
+    vector_step_result result{step_regime::stuck, {}};
+    const bool slips = rest.x != 0 || rest.y != 0;
+    if (slips && f > 0) {
+      const vec2 sliding = overwrite(st, rest);
+      result = {sliding.x != 0 || sliding.y != 0 ? step_regime::gross_slip : step_regime::partial_slip, sliding};
+    } else if (slips) {  // f = 0: nothing sticks; the memory is a zero band
+      st.bands.clear();
+      st.bands.push_back({0, {}, 0, {}});
+      st.top_width = st.lambda;
+      st.top_span = law.force(st.lambda);
+      result = {step_regime::gross_slip, rest};
+    }
+    const vector_band& top = st.bands.back();
+    st.tangential_force = top.force_below + top.weight * st.top_span;
+    return result;
+  }
+
+  template <class S>
+  void add_band(vector_contact_state<S>& st, vec2 weight, double width, double span_new) const noexcept {
+    auto& bands = st.bands;
+    if (bands.empty()) {
+      bands.push_back({0, weight, 0, {}});
+      st.top_width = width;
+      st.top_span = span_new;
+      return;
+    }
+    vector_band& top = bands.back();
+    if (top.weight == weight) {  // the top band simply extends
+      st.top_width += width;
+      st.top_span += span_new;
+      return;
+    }
+    top.force_span = st.top_span;
+    push_top(st, st.lambda, weight, width, span_new);
+  }
+
+  template <class S>
+  void push_top(vector_contact_state<S>& st, double level, vec2 weight, double width, double span) const noexcept {
+    auto& bands = st.bands;
+    if (bands.full()) merge_cheapest(st);
+    const vector_band& below = bands.back();
+    bands.push_back({level, weight, 0, below.force_below + below.weight * below.force_span});
+    st.top_width = width;
+    st.top_span = span;
+  }
+
+  /// A full fixed stack merges the adjacent pair whose bound |Δw|·(harmonic span) is least,
+  /// with the span-weighted weight (F unchanged now): the scalar engine's choice and mean.
+  template <class S>
+  void merge_cheapest(vector_contact_state<S>& st) const noexcept {
+    auto& bands = st.bands;
+    std::size_t best = 0;
+    double best_bound = std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0; i + 1 < bands.size(); ++i) {
+      const double bound = tangential_law<Law>::merge_bound(0.0, bands[i].force_span,
+                                                            norm(bands[i].weight - bands[i + 1].weight),
+                                                            bands[i + 1].force_span);
+      if (bound < best_bound) best_bound = bound, best = i;
+    }
+    vector_band& lo = bands[best];
+    const vector_band& hi = bands[best + 1];
+    vec2 w{scalar_.merged_weight(lo.weight.x, lo.force_span, hi.weight.x, hi.force_span),
+           scalar_.merged_weight(lo.weight.y, lo.force_span, hi.weight.y, hi.force_span)};
+    const double wn = norm(w), f = scalar_.f_;
+    if (wn > f) w *= f / wn;  // the mean of two weights in the disc is in it but for rounding
+    lo.weight = w;
+    lo.force_span += hi.force_span;
+    bands.erase_above(best);
+  }
+
+  /// Takes up the rest R of a step at the top of the memory (see the file comment); returns
+  /// the rigid sliding when the whole contact slides, else 0.
+  template <class S>
+  vec2 overwrite(vector_contact_state<S>& st, vec2 rest) const noexcept {
+    const Law& law = scalar_.law_;
+    const double f = scalar_.f_;
+    auto& bands = st.bands;
+    const front fr = locate(bands, bands.size(), st.lambda, st.top_width, st.top_span, 0.0, rest);
+    if (fr.kind == front::nothing) return {};  // a slip below the smallest double: nothing moves
+    const vec2 weight = f * fr.direction;
+    if (fr.kind == front::inside) {
+      while (bands.size() > fr.index + 1) bands.pop_back();
+      const double rewritten = force_drop(law, fr.upper, fr.depth);
+      bands.back().force_span = std::max(0.0, fr.span - rewritten);  // a span is >= 0 but for rounding
+      push_top(st, fr.upper - fr.depth, weight, fr.above + fr.depth, fr.above_span + rewritten);
+      return {};
+    }
+    bands.clear();
+    bands.push_back({0, weight, 0, {}});
+    st.top_width = st.lambda;
+    st.top_span = law.force(st.lambda);
+    return fr.sliding * fr.direction;
+  }
+
+  tangential_law<Law> scalar_;
+};
+
+}  // namespace elfric
