@@ -10,6 +10,7 @@
 
 #include <elfric/history/radial_reference.hpp>
 #include <elfric/history/vector_spring_bed.hpp>
+#include <elfric/history/vector_tangential_law.hpp>
 #include <elfric/laws/hertz.hpp>
 
 #include "dem_shortcut.hpp"
@@ -22,6 +23,18 @@ const hertz_law law(1.0, 1.0);
 constexpr double f = 0.3, kappa = 1.7 / 1.4, zeta0 = 0.01;  // κ of equal bodies with ν = 0.3
 const double delta = f * kappa * zeta0;
 const double force_unit = f * law.force(zeta0);
+
+/// The fast engine (dynamic storage), one step per vertex, behind the models' interface.
+class fast_engine {
+ public:
+  void step(double zeta, vec2 xi) { engine_.step(st_, zeta, xi); }
+  [[nodiscard]] vec2 tangential_force() const noexcept { return st_.tangential_force; }
+  [[nodiscard]] double dissipation() const noexcept { return st_.dissipation; }
+
+ private:
+  vector_tangential_law<hertz_law> engine_{law, f, kappa};
+  dynamic_vector_state st_;
+};
 
 struct run {
   double force_error = 0;  ///< max over vertices of |F − F_ref| / (f F_z(ζ0))
@@ -62,7 +75,8 @@ int main(int argc, char** argv) {
              " bed: {} springs\n\n",
              f, kappa, rings, increment, springs);
   fmt::print("| path | reference D / (fF_zδ) | reference max abs F | bed: max abs ΔF | bed: D | shortcut: max abs ΔF |"
-             " shortcut: D |\n| --- | --- | --- | --- | --- | --- | --- |\n");
+             " shortcut: D |"
+             " engine: max abs ΔF | engine: D |\n| --- | --- | --- | --- | --- | --- | --- | --- | --- |\n");
   for (const auto& p : test::named_paths()) {
     radial_reference ref(law, f, kappa, zeta0, {rings, increment});
     std::vector<vec2> ref_forces;
@@ -71,8 +85,10 @@ int main(int argc, char** argv) {
     const run b = drive(bed, p, ref_forces, [](const auto& m) { return m.dissipation(); });
     test::dem_shortcut<hertz_law> dem(law, f, kappa);
     const run d = drive(dem, p, ref_forces, [](const auto& m) { return m.dissipation(); });
-    fmt::print("| {} | {:.4g} | {:.4f} | {:.2e} | {} | {:.2e} | {} |\n", p.name, r.dissipation / (force_unit * delta),
-               r.max_force, b.force_error, against(b.dissipation, r.dissipation), d.force_error,
-               against(d.dissipation, r.dissipation));
+    fast_engine fast;
+    const run e = drive(fast, p, ref_forces, [](const auto& m) { return m.dissipation(); });
+    fmt::print("| {} | {:.4g} | {:.4f} | {:.2e} | {} | {:.2e} | {} | {:.2e} | {} |\n", p.name,
+               r.dissipation / (force_unit * delta), r.max_force, b.force_error, against(b.dissipation, r.dissipation),
+               d.force_error, against(d.dissipation, r.dissipation), e.force_error, against(e.dissipation, r.dissipation));
   }
 }
