@@ -133,6 +133,7 @@ std::string run_history(const history_options_cli& o) {
   const std::string text = read_path_text(o.path);
   if (is_vector_path(text)) return run_vector_history(o, setup, o.vector, text);
   if (o.vector.reference) throw input_error("--reference: the path needs the columns zeta,xi_x,xi_y");
+  if (o.vector.bands) throw input_error("--bands: the path needs the columns zeta,xi_x,xi_y");
   const auto& [pair, law, control] = setup;
   return std::visit(
       [&](const auto& l) {
@@ -190,6 +191,9 @@ void add_history_command(CLI::App& root, command& selected) {
   sub->add_option("--springs", opts->vector.springs, "two-component paths: springs of the vector spring bed")
       ->transform(whole_number())
       ->capture_default_str();
+  sub->add_flag("--bands", opts->vector.bands,
+                "two-component paths: the fast vector band engine (exact on collinear and no-slip paths, a model\n"
+                "with large errors when the load turns: docs/vector.md) instead of the spring bed");
   sub->footer(law_list_help());
   sub->callback([opts, &selected] { selected = [opts] { return run_guarded([&] { return run_history(*opts); }); }; });
 }

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// elfric history on two-component paths: one CSV row per vertex, from the vector spring bed or the radial reference.
+// elfric history on two-component paths: one CSV row per vertex, from the vector spring bed, the radial reference or the fast band engine.
 #include "history_vector.hpp"
 
 #include <algorithm>
@@ -8,6 +8,7 @@
 
 #include <elfric/history/radial_reference.hpp>
 #include <elfric/history/vector_spring_bed.hpp>
+#include <elfric/history/vector_tangential_law.hpp>
 #include <elfric/models/path_file.hpp>
 
 #include "plot.hpp"
@@ -63,6 +64,7 @@ std::string run_vector_history(const path_options& o, const path_setup& setup, c
   if (!(v.max_increment > 0 && v.max_increment <= 1))
     throw input_error(fmt::format("--max-increment = {} must be in (0, 1]", v.max_increment));
   if (v.springs < 1) throw input_error(fmt::format("--springs = {} must be >= 1", v.springs));
+  if (v.bands && v.reference) throw input_error("--bands and --reference choose different models: give one");
   const std::string source = o.path == "-" ? "<stdin>" : o.path;
   const auto path = read_vertices(text, source);
   double zeta_max = 0;
@@ -84,6 +86,10 @@ std::string run_vector_history(const path_options& o, const path_setup& setup, c
                                      {static_cast<std::size_t>(v.rings), v.max_increment});
               return drive(model, law, path, o.plot, zeta_max, o.friction, kappa);
             }
+          }
+          if (v.bands) {
+            vector_contact model(law, o.friction, kappa);
+            return drive(model, law, path, o.plot, zeta_max, o.friction, kappa);
           }
           vector_spring_bed model(law, o.friction, kappa, zeta_max, static_cast<std::size_t>(v.springs));
           return drive(model, law, path, o.plot, zeta_max, o.friction, kappa);

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// elfric history on two-component paths (zeta,xi_x,xi_y): the vector spring bed, or the radial reference with --reference.
+// elfric history on two-component paths (zeta,xi_x,xi_y): the vector spring bed, the radial reference with --reference, or the fast band engine with --bands.
 #pragma once
 #include <string>
 
@@ -12,6 +12,7 @@ struct vector_history_options {
   int rings = 80;             ///< reference: rings
   double max_increment = 0.01;///< reference: largest implicit increment, in fκζ_max and ζ_max
   int springs = 1000;         ///< spring bed: springs over [0, ζ_max]
+  bool bands = false;         ///< the fast vector band engine (history/vector_tangential_law.hpp) instead of the bed
 };
 
 /// Whether the path text asks for the two-component form (a column xi_x or Fx, Fy).

@@ -409,4 +409,21 @@ class vector_tangential_law {
   tangential_law<Law> scalar_;
 };
 
+/// One contact and its engine together, for tools that drive a single contact (the CLI, the
+/// table of docs/vector.md); hosts keep states in their own arrays and share one engine.
+template <NormalLaw Law, class Storage = dynamic_vector_bands>
+class vector_contact {
+ public:
+  vector_contact(Law law, double friction_coefficient, double compliance_ratio)
+      : engine_(std::move(law), friction_coefficient, compliance_ratio) {}
+  vector_step_result step(double zeta1, vec2 xi1) { return engine_.step(state_, zeta1, xi1); }
+  [[nodiscard]] const vector_contact_state<Storage>& state() const noexcept { return state_; }
+  [[nodiscard]] vec2 tangential_force() const noexcept { return state_.tangential_force; }
+  [[nodiscard]] double dissipation() const noexcept { return state_.dissipation; }
+
+ private:
+  vector_tangential_law<Law> engine_;
+  vector_contact_state<Storage> state_;
+};
+
 }  // namespace elfric

@@ -47,6 +47,45 @@ assert worst < 3e-2, worst
 assert float(ref[-1]["dissipation"]) > float(bed[-1]["dissipation"]), "the bed should dissipate less on a circle"
 PY
 
+# The fast band engine (--bands): Coulomb at every vertex, dissipation never decreasing, less
+# dissipation than the bed on the circle (docs/vector.md: its uniform slip direction), and on a
+# collinear path (xi_y = 0) the scalar engine's Fx and dissipation digit for digit.
+"$elfric" history "${law[@]}" --path "$work/orbit.csv" --bands > "$work/bands.csv" || fail "bands run"
+[ "$(wc -l < "$work/bands.csv")" -eq 67 ] || fail "bands rows: $(wc -l < "$work/bands.csv")"
+python3 - "$work/bands.csv" "$work/bed.csv" <<'PY' || fail "the band engine's orbit"
+import csv, math, sys
+bands = list(csv.DictReader(open(sys.argv[1])))
+bed = list(csv.DictReader(open(sys.argv[2])))
+last = 0
+for r in bands:
+    fz, fx, fy, d = (float(r[k]) for k in ("Fz", "Fx", "Fy", "dissipation"))
+    assert math.hypot(fx, fy) <= 0.3 * fz * (1 + 1e-12), r
+    assert d >= last, r
+    last = d
+assert float(bands[-1]["dissipation"]) < float(bed[-1]["dissipation"]), "the bands should dissipate less on a circle"
+PY
+python3 - "$work/line2.csv" "$work/line1.csv" <<'PY'
+import sys
+d = 0.3 * 1.2142857142857142 * 0.01
+rows = [(0.006, 0.3), (0.01, 0.7), (0.008, -0.2), (0.01, -0.6), (0.01, 0.45), (0.007, 0.1), (-0.001, 0.0), (0.009, 0.2)]
+with open(sys.argv[1], "w") as two, open(sys.argv[2], "w") as one:
+    two.write("zeta,xi_x,xi_y\n")
+    one.write("zeta,xi\n")
+    for z, x in rows:
+        two.write(f"{z!r},{x * d!r},0\n")
+        one.write(f"{z!r},{x * d!r}\n")
+PY
+"$elfric" history "${law[@]}" --path "$work/line2.csv" --bands > "$work/line2.out" || fail "bands on a line"
+"$elfric" history "${law[@]}" --path "$work/line1.csv" > "$work/line1.out" || fail "scalar on a line"
+python3 - "$work/line2.out" "$work/line1.out" <<'PY' || fail "collinear bands against the scalar engine"
+import csv, sys
+two = list(csv.DictReader(open(sys.argv[1])))
+one = list(csv.DictReader(open(sys.argv[2])))
+assert len(two) == len(one) == 8
+for a, b in zip(two, one):
+    assert a["Fx"] == b["Fx"] and a["dissipation"] == b["dissipation"] and float(a["Fy"]) == 0, (a, b)
+PY
+
 expect_error() {  # name, message fragment, args...
   local name="$1" message="$2"
   shift 2
@@ -59,6 +98,8 @@ expect_error() {  # name, message fragment, args...
 }
 printf 'zeta,xi\n0.01,0\n' > "$work/scalar.csv"
 expect_error reference_scalar "needs the columns zeta,xi_x,xi_y" --path "$work/scalar.csv" --reference
+expect_error bands_scalar "needs the columns zeta,xi_x,xi_y" --path "$work/scalar.csv" --bands
+expect_error bands_reference "choose different models" --path "$work/orbit.csv" --bands --reference
 expect_error force_control "displacement control only" --path "$work/orbit.csv" --control force
 printf 'zeta,xi_x\n0.01,0\n' > "$work/missing.csv"
 expect_error missing_column "must name the columns zeta, xi_x and xi_y" --path "$work/missing.csv"

@@ -24,18 +24,6 @@ constexpr double f = 0.3, kappa = 1.7 / 1.4, zeta0 = 0.01;  // κ of equal bodie
 const double delta = f * kappa * zeta0;
 const double force_unit = f * law.force(zeta0);
 
-/// The fast engine (dynamic storage), one step per vertex, behind the models' interface.
-class fast_engine {
- public:
-  void step(double zeta, vec2 xi) { engine_.step(st_, zeta, xi); }
-  [[nodiscard]] vec2 tangential_force() const noexcept { return st_.tangential_force; }
-  [[nodiscard]] double dissipation() const noexcept { return st_.dissipation; }
-
- private:
-  vector_tangential_law<hertz_law> engine_{law, f, kappa};
-  dynamic_vector_state st_;
-};
-
 struct run {
   double force_error = 0;  ///< max over vertices of |F − F_ref| / (f F_z(ζ0))
   double dissipation = 0;  ///< over the last cycle, or the whole path
@@ -85,7 +73,7 @@ int main(int argc, char** argv) {
     const run b = drive(bed, p, ref_forces, [](const auto& m) { return m.dissipation(); });
     test::dem_shortcut<hertz_law> dem(law, f, kappa);
     const run d = drive(dem, p, ref_forces, [](const auto& m) { return m.dissipation(); });
-    fast_engine fast;
+    vector_contact fast(law, f, kappa);
     const run e = drive(fast, p, ref_forces, [](const auto& m) { return m.dissipation(); });
     fmt::print("| {} | {:.4g} | {:.4f} | {:.2e} | {} | {:.2e} | {} | {:.2e} | {} |\n", p.name,
                r.dissipation / (force_unit * delta), r.max_force, b.force_error, against(b.dissipation, r.dissipation),
