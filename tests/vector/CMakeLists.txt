@@ -9,3 +9,12 @@ catch_discover_tests(elfric_vector_tests)
 add_executable(elfric_vector_table vector_table.cpp)
 target_link_libraries(elfric_vector_table PRIVATE elfric::elfric)
 target_compile_options(elfric_vector_table PRIVATE ${ELFRIC_WARNINGS})
+
+# The engine's hot path does not allocate (counting operator new: its own executable; not with
+# AddressSanitizer, whose operator new a replacement clashes with).
+if(NOT ELFRIC_SANITIZE)
+  add_executable(elfric_vector_alloc_tests test_vector_alloc.cpp)
+  target_link_libraries(elfric_vector_alloc_tests PRIVATE elfric::elfric Catch2::Catch2WithMain)
+  target_compile_options(elfric_vector_alloc_tests PRIVATE ${ELFRIC_WARNINGS})
+  catch_discover_tests(elfric_vector_alloc_tests)
+endif()

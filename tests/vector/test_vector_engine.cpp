@@ -20,6 +20,7 @@ namespace {
 constexpr double f = 0.3, kappa = 1.2;
 
 static_assert(std::is_trivially_copyable_v<fixed_vector_state<8>>);
+static_assert(sizeof(fixed_vector_bands<16>) == 48 * 16 + 8);  // as vector_bands.hpp says
 
 /// A scale of the law's load parameter: the middle of its sample values.
 template <class L>
