@@ -22,10 +22,11 @@ struct band {
   double merge_error;
 };
 
-/// Fixed-capacity storage: trivially copyable, no allocation; a host keeps one per contact
-/// in its own arrays, restart files or MPI buffers. sizeof = 40·N + 8 bytes.
-template <std::size_t N>
-class fixed_bands {
+/// Fixed-capacity storage of N bands of type Band (`band`, or `vector_band` for two tangential
+/// components): trivially copyable, no allocation; a host keeps one per contact in its own
+/// arrays, restart files or MPI buffers. sizeof = sizeof(Band)·N + 8 bytes.
+template <class Band, std::size_t N>
+class fixed_stack {
   static_assert(N >= 2, "a band stack needs room for at least two bands");
 
  public:
@@ -33,11 +34,11 @@ class fixed_bands {
   [[nodiscard]] std::size_t size() const noexcept { return size_; }
   [[nodiscard]] bool empty() const noexcept { return size_ == 0; }
   [[nodiscard]] bool full() const noexcept { return size_ == N; }
-  band& operator[](std::size_t i) noexcept { return bands_[i]; }
-  const band& operator[](std::size_t i) const noexcept { return bands_[i]; }
-  band& back() noexcept { return bands_[size_ - 1]; }
-  const band& back() const noexcept { return bands_[size_ - 1]; }
-  void push_back(const band& b) noexcept { bands_[size_++] = b; }
+  Band& operator[](std::size_t i) noexcept { return bands_[i]; }
+  const Band& operator[](std::size_t i) const noexcept { return bands_[i]; }
+  Band& back() noexcept { return bands_[size_ - 1]; }
+  const Band& back() const noexcept { return bands_[size_ - 1]; }
+  void push_back(const Band& b) noexcept { bands_[size_++] = b; }
   void pop_back() noexcept { --size_; }
   void clear() noexcept { size_ = 0; }
   /// Removes band i + 1, shifting the bands above it down.
@@ -47,29 +48,35 @@ class fixed_bands {
   }
 
  private:
-  std::array<band, N> bands_{};
+  std::array<Band, N> bands_{};
   std::uint64_t size_ = 0;
 };
 
 /// Unbounded storage for exact analysis of arbitrarily long paths (never merges).
-class dynamic_bands {
+template <class Band>
+class dynamic_stack {
  public:
   static constexpr std::size_t max_size() noexcept { return std::numeric_limits<std::size_t>::max(); }
   [[nodiscard]] std::size_t size() const noexcept { return bands_.size(); }
   [[nodiscard]] bool empty() const noexcept { return bands_.empty(); }
   [[nodiscard]] bool full() const noexcept { return false; }
-  band& operator[](std::size_t i) noexcept { return bands_[i]; }
-  const band& operator[](std::size_t i) const noexcept { return bands_[i]; }
-  band& back() noexcept { return bands_.back(); }
-  const band& back() const noexcept { return bands_.back(); }
+  Band& operator[](std::size_t i) noexcept { return bands_[i]; }
+  const Band& operator[](std::size_t i) const noexcept { return bands_[i]; }
+  Band& back() noexcept { return bands_.back(); }
+  const Band& back() const noexcept { return bands_.back(); }
   /// Amortised: the vector keeps its capacity, so a warmed-up state does not allocate.
-  void push_back(const band& b) { bands_.push_back(b); }
+  void push_back(const Band& b) { bands_.push_back(b); }
   void pop_back() noexcept { bands_.pop_back(); }
   void clear() noexcept { bands_.clear(); }
   void erase_above(std::size_t i) noexcept { bands_.erase(bands_.begin() + static_cast<std::ptrdiff_t>(i) + 1); }
 
  private:
-  std::vector<band> bands_;
+  std::vector<Band> bands_;
 };
+
+/// The scalar engine's storage: sizeof(fixed_bands<N>) = 40·N + 8 bytes.
+template <std::size_t N>
+using fixed_bands = fixed_stack<band, N>;
+using dynamic_bands = dynamic_stack<band>;
 
 }  // namespace elfric

@@ -1,12 +1,9 @@
 // SPDX-License-Identifier: MIT
 // The two-component memory of a contact: a stack of bands (λ_j, w_j ∈ R², |w_j| <= f), the vector form of band_stack.hpp.
 #pragma once
-#include <array>
 #include <cstddef>
-#include <cstdint>
-#include <limits>
-#include <vector>
 
+#include <elfric/history/band_stack.hpp>
 #include <elfric/history/vec2.hpp>
 
 namespace elfric {
@@ -22,55 +19,12 @@ struct vector_band {
   vec2 force_below;
 };
 
-/// Fixed-capacity storage: trivially copyable, no allocation; a host keeps one per contact
-/// in its own arrays, restart files or MPI buffers. sizeof = 48·N + 8 bytes.
+/// The storage of band_stack.hpp with vector bands: fixed_vector_bands<N> is trivially
+/// copyable (sizeof = 48·N + 8 bytes, merging its cheapest pair when full), dynamic_vector_bands
+/// exact for any path length (never merges).
 template <std::size_t N>
-class fixed_vector_bands {
-  static_assert(N >= 2, "a band stack needs room for at least two bands");
-
- public:
-  static constexpr std::size_t max_size() noexcept { return N; }
-  [[nodiscard]] std::size_t size() const noexcept { return size_; }
-  [[nodiscard]] bool empty() const noexcept { return size_ == 0; }
-  [[nodiscard]] bool full() const noexcept { return size_ == N; }
-  vector_band& operator[](std::size_t i) noexcept { return bands_[i]; }
-  const vector_band& operator[](std::size_t i) const noexcept { return bands_[i]; }
-  vector_band& back() noexcept { return bands_[size_ - 1]; }
-  const vector_band& back() const noexcept { return bands_[size_ - 1]; }
-  void push_back(const vector_band& b) noexcept { bands_[size_++] = b; }
-  void pop_back() noexcept { --size_; }
-  void clear() noexcept { size_ = 0; }
-  /// Removes band i + 1, shifting the bands above it down.
-  void erase_above(std::size_t i) noexcept {
-    for (std::size_t k = i + 1; k + 1 < size_; ++k) bands_[k] = bands_[k + 1];
-    --size_;
-  }
-
- private:
-  std::array<vector_band, N> bands_{};
-  std::uint64_t size_ = 0;
-};
-
-/// Unbounded storage for exact analysis of arbitrarily long paths (never merges).
-class dynamic_vector_bands {
- public:
-  static constexpr std::size_t max_size() noexcept { return std::numeric_limits<std::size_t>::max(); }
-  [[nodiscard]] std::size_t size() const noexcept { return bands_.size(); }
-  [[nodiscard]] bool empty() const noexcept { return bands_.empty(); }
-  [[nodiscard]] bool full() const noexcept { return false; }
-  vector_band& operator[](std::size_t i) noexcept { return bands_[i]; }
-  const vector_band& operator[](std::size_t i) const noexcept { return bands_[i]; }
-  vector_band& back() noexcept { return bands_.back(); }
-  const vector_band& back() const noexcept { return bands_.back(); }
-  /// Amortised: the vector keeps its capacity, so a warmed-up state does not allocate.
-  void push_back(const vector_band& b) { bands_.push_back(b); }
-  void pop_back() noexcept { bands_.pop_back(); }
-  void clear() noexcept { bands_.clear(); }
-  void erase_above(std::size_t i) noexcept { bands_.erase(bands_.begin() + static_cast<std::ptrdiff_t>(i) + 1); }
-
- private:
-  std::vector<vector_band> bands_;
-};
+using fixed_vector_bands = fixed_stack<vector_band, N>;
+using dynamic_vector_bands = dynamic_stack<vector_band>;
 
 /// Caller-owned state of one contact with two tangential components. A new state is
 /// virgin: λ = 0, ξ = 0, no memory. The fields mirror the scalar contact_state (no merge

@@ -71,19 +71,6 @@ class vector_tangential_law {
     return advance(st, zeta1, xi1, in_contact_part(st, zeta1, xi1 - st.xi));
   }
   template <class S>
-  vector_step_result step_normal(vector_contact_state<S>& st, double zeta1) const
-    requires(Law::has_finite_approach)
-  {
-    return step(st, zeta1, st.xi);
-  }
-  template <class S>
-  vector_step_result step_tangential(vector_contact_state<S>& st, vec2 xi1) const
-    requires(Law::has_finite_approach)
-  {
-    return step(st, st.lambda, xi1);
-  }
-
-  template <class S>
   [[nodiscard]] double normal_force(const vector_contact_state<S>& st) const noexcept {
     return scalar_.law_.force(st.lambda);
   }

@@ -12,16 +12,9 @@
 #include <elfric/laws/hertz.hpp>
 #include <elfric/laws/power_law.hpp>
 
-namespace {
-std::atomic<long> allocations{0};
-}
-void* operator new(std::size_t n) {
-  ++allocations;
-  if (void* p = std::malloc(n ? n : 1)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+#include "../alloc_counter.hpp"
+
+using elfric::testing::allocations;
 
 using namespace elfric;
 
