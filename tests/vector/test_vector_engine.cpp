@@ -54,11 +54,15 @@ std::vector<std::pair<double, double>> collinear_walk(std::uint64_t seed, int st
   return out;
 }
 
+/// The component of v along the axis (0: x, 1: y) and the other one.
+double along(vec2 v, int axis) { return axis == 0 ? v.x : v.y; }
+double across(vec2 v, int axis) { return axis == 0 ? v.y : v.x; }
+
 template <class Scalar, class Vector>
-void require_same(const Scalar& sc, const Vector& ve) {
+void require_same(const Scalar& sc, const Vector& ve, int axis) {
   REQUIRE(ve.lambda == sc.lambda);
-  REQUIRE(ve.tangential_force.x == sc.tangential_force);
-  REQUIRE(ve.tangential_force.y == 0);
+  REQUIRE(along(ve.tangential_force, axis) == sc.tangential_force);
+  REQUIRE(across(ve.tangential_force, axis) == 0);
   REQUIRE(ve.dissipation == sc.dissipation);
   REQUIRE(ve.top_width == sc.top_width);
   REQUIRE(ve.top_span == sc.top_span);
@@ -66,15 +70,15 @@ void require_same(const Scalar& sc, const Vector& ve) {
   for (std::size_t j = 0; j < sc.bands.size(); ++j) {
     INFO("band " << j);
     REQUIRE(ve.bands[j].level == sc.bands[j].level);
-    REQUIRE(ve.bands[j].weight.x == sc.bands[j].weight);
-    REQUIRE(ve.bands[j].weight.y == 0);
+    REQUIRE(along(ve.bands[j].weight, axis) == sc.bands[j].weight);
+    REQUIRE(across(ve.bands[j].weight, axis) == 0);
     if (j + 1 < sc.bands.size()) REQUIRE(ve.bands[j].force_span == sc.bands[j].force_span);
-    REQUIRE(ve.bands[j].force_below.x == sc.bands[j].force_below);
+    REQUIRE(along(ve.bands[j].force_below, axis) == sc.bands[j].force_below);
   }
 }
 
 template <class L, class ScalarState, class VectorState>
-void collinear_run(const L& law, std::uint64_t seed) {
+void collinear_run(const L& law, std::uint64_t seed, int axis = 0) {
   const tangential_law scalar(law, f, kappa);
   const vector_tangential_law vector(law, f, kappa);
   const double zeta_max = zeta_scale(law), delta = f * kappa * zeta_max;
@@ -84,8 +88,8 @@ void collinear_run(const L& law, std::uint64_t seed) {
   for (const auto& [z, xi] : collinear_walk(seed, 300)) {
     INFO(law.name() << ", seed " << seed << ", step " << k++ << " to zeta = " << z * zeta_max << ", xi = " << xi * delta);
     scalar.step(sc, z * zeta_max, xi * delta);
-    vector.step(ve, z * zeta_max, {xi * delta, 0});
-    require_same(sc, ve);
+    vector.step(ve, z * zeta_max, axis == 0 ? vec2{xi * delta, 0} : vec2{0, xi * delta});
+    require_same(sc, ve, axis);
   }
 }
 }  // namespace
@@ -94,13 +98,15 @@ TEMPLATE_LIST_TEST_CASE("Vector engine: collinear bits", "[vector][engine]", tes
   // On paths along x (ξ_y = 0) the vector engine performs the scalar engine's operations:
   // λ, F, every band's level, weight and spans and the dissipation agree to the last bit, for
   // every law with a finite approach, with fixed storage (4 bands: merges on most steps) and
-  // dynamic storage, through separations, zero steps and turning points hit exactly.
+  // dynamic storage, through separations, zero steps and turning points hit exactly. Along y
+  // (ξ_x = 0) too: the algebra multiplies by the zero component and adds it, which is exact.
   using L = TestType;
   if constexpr (L::has_finite_approach) {
     for (const L& law : test::law_samples<L>::make()) {
       for (std::uint64_t seed : {1u, 2u, 3u}) {
         collinear_run<L, dynamic_state, dynamic_vector_state>(law, seed);
         collinear_run<L, fixed_state<4>, fixed_vector_state<4>>(law, seed);
+        collinear_run<L, dynamic_state, dynamic_vector_state>(law, seed, 1);
       }
     }
   }
