@@ -14,7 +14,7 @@
 // i.e. the spring at λ* moves rigidly with Δξ and just reaches the cone. Within a band the
 // left side is linear in λ*, so λ* is a root of a quadratic; with every vector collinear
 // the quadratic factorises and the walk is the scalar engine's overwrite, operation for
-// operation, so that on paths along x the state, F and the dissipation are the scalar
+// operation, so that on paths along x or y the state, F and the dissipation are the scalar
 // engine's to the last bit. Dissipation: the scalar engine's exact work of the segment for
 // the memory and Δξ projected on the slip direction ê (>= 0 spring by spring; 0 when
 // nothing slips; the work of the springs' slip along ê at their end force).
