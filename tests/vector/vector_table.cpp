@@ -10,6 +10,7 @@
 
 #include <elfric/history/radial_reference.hpp>
 #include <elfric/history/vector_spring_bed.hpp>
+#include <elfric/history/vector_tangential_law.hpp>
 #include <elfric/laws/hertz.hpp>
 
 #include "dem_shortcut.hpp"
@@ -62,7 +63,8 @@ int main(int argc, char** argv) {
              " bed: {} springs\n\n",
              f, kappa, rings, increment, springs);
   fmt::print("| path | reference D / (fF_zδ) | reference max abs F | bed: max abs ΔF | bed: D | shortcut: max abs ΔF |"
-             " shortcut: D |\n| --- | --- | --- | --- | --- | --- | --- |\n");
+             " shortcut: D |"
+             " engine: max abs ΔF | engine: D |\n| --- | --- | --- | --- | --- | --- | --- | --- | --- |\n");
   for (const auto& p : test::named_paths()) {
     radial_reference ref(law, f, kappa, zeta0, {rings, increment});
     std::vector<vec2> ref_forces;
@@ -71,8 +73,10 @@ int main(int argc, char** argv) {
     const run b = drive(bed, p, ref_forces, [](const auto& m) { return m.dissipation(); });
     test::dem_shortcut<hertz_law> dem(law, f, kappa);
     const run d = drive(dem, p, ref_forces, [](const auto& m) { return m.dissipation(); });
-    fmt::print("| {} | {:.4g} | {:.4f} | {:.2e} | {} | {:.2e} | {} |\n", p.name, r.dissipation / (force_unit * delta),
-               r.max_force, b.force_error, against(b.dissipation, r.dissipation), d.force_error,
-               against(d.dissipation, r.dissipation));
+    vector_contact fast(law, f, kappa);
+    const run e = drive(fast, p, ref_forces, [](const auto& m) { return m.dissipation(); });
+    fmt::print("| {} | {:.4g} | {:.4f} | {:.2e} | {} | {:.2e} | {} | {:.2e} | {} |\n", p.name,
+               r.dissipation / (force_unit * delta), r.max_force, b.force_error, against(b.dissipation, r.dissipation),
+               d.force_error, against(d.dissipation, r.dissipation), e.force_error, against(e.dissipation, r.dissipation));
   }
 }
