@@ -179,7 +179,8 @@ class vector_tangential_law {
     if (bands[j - 1].level < lambda1) {  // within the top band: its width shrinks by the fall
       const double fall = st.lambda - lambda1;
       if (fall == 0) return {j, st.top_width, st.top_span, {}};
-      const double extent = st.top_width - fall;
+      // the scalar cut's rule: a fall of more than half of λ carries ulp(λ); measure from the level
+      const double extent = lambda1 >= 0.5 * st.lambda ? st.top_width - fall : lambda1 - bands[j - 1].level;
       return {j, extent, force_drop(law, lambda1, extent), kappa * bands[j - 1].weight * fall};
     }
     vec2 carried = kappa * bands[j - 1].weight * st.top_width;
@@ -287,6 +288,8 @@ class vector_tangential_law {
       if (n <= limit) {
         const double k = kappa * width;
         w = {dxi.x / k, dxi.y / k};
+        // the scalar clamp: κ·width rounds where it is subnormal; w/|w| is exactly ±1 on an axis
+        if (const double wn = norm(w); wn > f) w = f * vec2{w.x / wn, w.y / wn};
       } else {
         const vec2 e{dxi.x / n, dxi.y / n};
         w = f * e;
@@ -338,11 +341,38 @@ class vector_tangential_law {
   template <class S>
   void push_top(vector_contact_state<S>& st, double level, vec2 weight, double width, double span) const noexcept {
     auto& bands = st.bands;
+    if (level <= bands.back().level) {  // the scalar push_top's rule for a top band below its level's ulp
+      if (bands.size() == 1) {
+        bands.back().weight = weight;
+        st.top_width = width;
+        st.top_span = span;
+        return;
+      }
+      absorb_unresolved_top(st);
+    }
     if (bands.full()) merge_cheapest(st);
     const vector_band& below = bands.back();
     bands.push_back({level, weight, 0, below.force_below + below.weight * below.force_span});
     st.top_width = width;
     st.top_span = span;
+  }
+
+  /// The top band joins the one below with the span-weighted weight (tangential_law::absorb_unresolved_top).
+  template <class S>
+  void absorb_unresolved_top(vector_contact_state<S>& st) const noexcept {
+    auto& bands = st.bands;
+    const vector_band top = bands.back();
+    bands.pop_back();
+    vector_band& below = bands.back();
+    below.weight = merged(below.weight, below.force_span, top.weight, top.force_span);
+    below.force_span += top.force_span;
+  }
+  /// The scalar engine's span-weighted mean per component, kept in the disc |w| <= f.
+  vec2 merged(vec2 w1, double s1, vec2 w2, double s2) const noexcept {
+    vec2 w{scalar_.merged_weight(w1.x, s1, w2.x, s2), scalar_.merged_weight(w1.y, s1, w2.y, s2)};
+    const double wn = norm(w), f = scalar_.f_;
+    if (wn > f) w *= f / wn;  // the mean of two weights in the disc is in it but for rounding
+    return w;
   }
 
   /// A full fixed stack merges the adjacent pair whose bound |Δw|·(harmonic span) is least,
@@ -360,11 +390,7 @@ class vector_tangential_law {
     }
     vector_band& lo = bands[best];
     const vector_band& hi = bands[best + 1];
-    vec2 w{scalar_.merged_weight(lo.weight.x, lo.force_span, hi.weight.x, hi.force_span),
-           scalar_.merged_weight(lo.weight.y, lo.force_span, hi.weight.y, hi.force_span)};
-    const double wn = norm(w), f = scalar_.f_;
-    if (wn > f) w *= f / wn;  // the mean of two weights in the disc is in it but for rounding
-    lo.weight = w;
+    lo.weight = merged(lo.weight, lo.force_span, hi.weight, hi.force_span);
     lo.force_span += hi.force_span;
     bands.erase_above(best);
   }

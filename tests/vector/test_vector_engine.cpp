@@ -112,6 +112,36 @@ TEMPLATE_LIST_TEST_CASE("Vector engine: collinear bits", "[vector][engine]", tes
   }
 }
 
+TEST_CASE("Vector engine: collinear extremes") {
+  // The checked build's extreme paths (tests/engine/test_checked_items.cpp) along x: a fall
+  // from 1e100 to 1 inside the top band, a slip front 1e-300 below λ = 1 followed by loading
+  // (the band narrower than its level's ulp joins the one below), loading to subnormal ζ at
+  // the stick limit (the weight clamped to f). The scalar engine's rules, bit for bit.
+  const hertz_law law(1.0, 1.0);
+  const tangential_law scalar(law, f, kappa);
+  const vector_tangential_law vector(law, f, kappa);
+  using path = std::vector<std::pair<double, double>>;
+  std::vector<path> paths{{{1e100, 0.1 * kappa * 1e100}, {1.0, 0.1 * kappa}},
+                          {{1.0, 0.0}, {1.0, f * kappa * 1e-300}, {2.0, f * kappa * 1e-300}},
+                          {{1.0, 0.0}, {1.0, -f * kappa * 1e-300}, {2.0, -f * kappa * 1e-300}}};
+  for (double z : {1e-310, 3e-311, 7.7e-312, 1e-315, 5e-320}) paths.push_back({{z, f * kappa * z}});
+  for (std::size_t p = 0; p < paths.size(); ++p) {
+    dynamic_state sc;
+    dynamic_vector_state ve;
+    fixed_state<4> scf;
+    fixed_vector_state<4> vef;
+    for (const auto& [z, xi] : paths[p]) {
+      INFO("path " << p << ", step to zeta = " << z << ", xi = " << xi);
+      scalar.step(sc, z, xi);
+      vector.step(ve, z, vec2{xi, 0});
+      require_same(sc, ve, 0);
+      scalar.step(scf, z, xi);
+      vector.step(vef, z, vec2{xi, 0});
+      require_same(scf, vef, 0);
+    }
+  }
+}
+
 TEST_CASE("Vector engine: rotated collinear") {
   // Along a direction at 50° the engine is the rotated scalar engine to rounding: F within
   // 1e-14 fF_z of F_scalar·e and dissipation within 1e-13 relative (norms and the quadratic
