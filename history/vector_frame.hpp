@@ -10,6 +10,7 @@
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <string_view>
 
 #include <fmt/format.h>
 
@@ -53,14 +54,35 @@ struct contact_frame {
   vec3 t1, t2, n;
 };
 
+namespace detail {
+inline double dot3(const vec3& a, const vec3& b) noexcept { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+inline vec3 cross3(const vec3& a, const vec3& b) noexcept {
+  return vec3{a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
+}
+}  // namespace detail
+
+/// Throws invalid_parameter unless the frame is orthonormal and right-handed (n = t1 × t2) to
+/// 1e-12: the rotation below is proper only then, and a host's rounded frame passes.
+inline void require_frame(const contact_frame& fr, std::string_view which) {
+  using detail::cross3, detail::dot3;
+  const vec3 c = cross3(fr.t1, fr.t2);
+  double worst = 0;
+  for (double d : {dot3(fr.t1, fr.t1) - 1, dot3(fr.t2, fr.t2) - 1, dot3(fr.n, fr.n) - 1, dot3(fr.t1, fr.t2),
+                   c[0] - fr.n[0], c[1] - fr.n[1], c[2] - fr.n[2]})
+    worst = std::isnan(d) || std::abs(d) > worst ? std::abs(d) : worst;
+  if (!(worst <= 1e-12))
+    throw invalid_parameter("tilt_rotation", which, worst,
+                            "an orthonormal right-handed frame (t1, t2, n = t1 x t2): the deviation is the value, <= 1e-12");
+}
+
 /// The plane rotation that re-expresses vectors of the old tangent plane in the new basis after
-/// the minimal rotation R taking n to n′: entry (i, j) = t′_i · R t_j. Throws model_error when the
-/// normal flips (n·n′ <= −1 + 1e-12: no unique minimal rotation).
+/// the minimal rotation R taking n to n′: entry (i, j) = t′_i · R t_j. Throws invalid_parameter
+/// for a frame that is not orthonormal and right-handed, model_error when the normal flips
+/// (n·n′ <= −1 + 1e-12: no unique minimal rotation).
 inline plane_rotation tilt_rotation(const contact_frame& from, const contact_frame& to) {
-  const auto dot3 = [](const vec3& a, const vec3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; };
-  const auto cross3 = [](const vec3& a, const vec3& b) {
-    return vec3{a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
-  };
+  using detail::cross3, detail::dot3;
+  require_frame(from, "from frame");
+  require_frame(to, "to frame");
   const double c = dot3(from.n, to.n);
   if (!(c > -1 + 1e-12))
     throw model_error(fmt::format("tilt_rotation: the normal turns by about 180 degrees (n.n' = {})", c));

@@ -23,23 +23,18 @@
 #include <elfric/tables/normal_table.hpp>
 #include <elfric/tables/unloading_table.hpp>
 
+#include "py_law.hpp"
 #include "state_codec.hpp"
+#include "vector_bindings.hpp"
 
 namespace py = pybind11;
 using namespace elfric;
 
 namespace {
 
-using array = py::array_t<double, py::array::c_style | py::array::forcecast>;
-using parameters = std::map<std::string, std::string>;
-
-/// A law with what it was made from (for pickling) and its κ when known (bodies or local springs).
-struct py_law {
-  any_law law;
-  std::string name;
-  parameters params;
-  std::optional<double> effective_modulus, lateral_compliance, kappa;
-};
+using python::array;
+using python::parameters;
+using python::py_law;
 
 py_law make_py_law(const std::string& name, const parameters& params, std::optional<double> e_star,
                    std::optional<double> lateral, std::optional<double> kappa) {
@@ -497,4 +492,6 @@ PYBIND11_MODULE(_elfric, m) {
            py::arg("xi"), "One step of every contact; returns Fx per contact.")
       .def("step_force", [](py_batch& b, const array& z, const array& x) { return b.step(z, x, true); },
            py::arg("Fz"), py::arg("Fx"));
+
+  python::add_vector_bindings(m);
 }

@@ -251,3 +251,53 @@ def test_tables_as_arrays():
         tl.table(np.array([2e-6, 1e-6]), xi)
     with pytest.raises(ValueError, match="no finite approach"):
         elfric.TangentialLaw(elfric.Cylinder(R=1, pair=STEEL), 0.3).table(zeta, xi)
+
+
+def test_vector_contact():
+    """Two components: the scalar engine's digits along x; Coulomb and D >= 0 on an orbit;
+    a twist of the pair rotates the forces and keeps the dissipation; bad input refused."""
+    law = elfric.Hertz(R=0.005, pair=STEEL)
+    f, z0 = 0.3, 1e-6
+    delta = f * law_kappa(law) * z0
+    rng = np.random.default_rng(7)
+    z = z0 * (1 + 0.3 * np.cumsum(rng.normal(0, 0.1, 60)).clip(-2, 2))
+    x = delta * np.cumsum(rng.normal(0, 0.2, 60))
+    for capacity in (None, 16, 64):
+        scalar = elfric.TangentialLaw(law, f, capacity=capacity).run(z, x)
+        vector = elfric.VectorTangentialLaw(law, f, capacity=capacity).run(z, np.column_stack([x, 0 * x]))
+        assert np.array_equal(vector["F"][:, 0], scalar["Fx"]) and not vector["F"][:, 1].any()
+        assert np.array_equal(vector["dissipation"], scalar["dissipation"])
+    t = np.linspace(0, 6 * np.pi, 200)
+    orbit = np.column_stack([0.5 * delta * np.cos(t), 0.5 * delta * np.sin(t)])
+    zeta = z0 * (1 + 0.05 * np.sin(3 * t))
+    vl = elfric.VectorTangentialLaw(law, f)
+    out = vl.run(zeta, orbit)
+    assert (np.hypot(out["F"][:, 0], out["F"][:, 1]) <= f * out["Fz"] * (1 + 1e-12)).all()
+    assert (np.diff(out["dissipation"]) >= 0).all()
+    # the pair spun by 0.7 rad halfway: the rest of the path seen in the turned frame
+    a, b = vl.contact(), vl.contact()
+    c, s = math.cos(0.7), math.sin(0.7)
+    for i in range(200):
+        a.step(zeta[i], orbit[i])
+        p = orbit[i] if i <= 100 else (c * orbit[i][0] + s * orbit[i][1], -s * orbit[i][0] + c * orbit[i][1])
+        b.step(zeta[i], p)
+        if i == 100:
+            b.twist(-0.7)  # the host's basis turned by +0.7: the memory turns by -0.7 in it
+    fa, fb = a.F, b.F
+    assert abs(c * fa[0] + s * fa[1] - fb[0]) <= 1e-12 * f * a.Fz
+    assert abs(-s * fa[0] + c * fa[1] - fb[1]) <= 1e-12 * f * a.Fz
+    assert rel(b.dissipation, a.dissipation) <= 1e-12
+    with pytest.raises(ValueError, match="xi"):
+        a.step(z0, (math.nan, 0.0))
+    assert a.F == fa  # a refused step leaves the state alone
+    with pytest.raises(ValueError, match="capacity"):
+        elfric.VectorTangentialLaw(law, f, capacity=5)
+    with pytest.raises(ValueError, match="axisymmetric"):
+        elfric.VectorTangentialLaw(elfric.law("cylinder", R=0.01, pair=STEEL), f, kappa=1.0)
+    up = ((1, 0, 0), (0, 1, 0), (0, 0, 1))
+    with pytest.raises(ValueError, match="from frame"):
+        a.tilt(((1.01, 0, 0), (0, 1, 0), (0, 0, 1)), up)
+
+
+def law_kappa(law):
+    return elfric.TangentialLaw(law, 0.3).kappa

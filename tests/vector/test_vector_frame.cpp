@@ -111,4 +111,15 @@ TEST_CASE("Frame: refused input") {
   CHECK_THROWS_AS(twist_memory(st, std::nan("")), invalid_parameter);
   const contact_frame up{{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}, down{{1, 0, 0}, {0, -1, 0}, {0, 0, -1}};
   CHECK_THROWS_AS(tilt_memory(st, up, down), model_error);
+  // Frames that are not orthonormal and right-handed are refused, naming which frame; a rounded
+  // frame (1e-16 off) passes.
+  const double nan = std::nan("");
+  const contact_frame stretched{{1.001, 0, 0}, {0, 1, 0}, {0, 0, 1}}, left{{1, 0, 0}, {0, 1, 0}, {0, 0, -1}},
+      skew{{1, 0, 0}, {0.01, 1, 0}, {0, 0, 1}}, broken{{nan, 0, 0}, {0, 1, 0}, {0, 0, 1}},
+      rounded{{1 + 1e-16, 0, 0}, {0, 1, 1e-16}, {0, -1e-16, 1}};
+  for (const auto& bad : {stretched, left, skew, broken}) {
+    CHECK_THROWS_WITH(tilt_memory(st, bad, up), Catch::Contains("from frame"));
+    CHECK_THROWS_AS(tilt_memory(st, up, bad), invalid_parameter);
+  }
+  CHECK_NOTHROW(tilt_memory(st, rounded, up));
 }
