@@ -131,7 +131,11 @@ path_output run_path(const tangential_law<Law>& engine, const load_path& path, i
 std::string run_history(const history_options_cli& o) {
   const path_setup setup = validate(o);
   const std::string text = read_path_text(o.path);
-  if (is_vector_path(text)) return run_vector_history(o, setup, o.vector, text);
+  if (is_vector_path(text)) {
+    vector_history_options vector = o.vector;
+    vector.capacity = o.capacity;
+    return run_vector_history(o, setup, vector, text);
+  }
   if (o.vector.reference) throw input_error("--reference: the path needs the columns zeta,xi_x,xi_y");
   if (o.vector.bands) throw input_error("--bands: the path needs the columns zeta,xi_x,xi_y");
   const auto& [pair, law, control] = setup;
@@ -168,7 +172,8 @@ void add_history_command(CLI::App& root, command& selected) {
   add_path_options(*sub, *opts, "also render the hysteresis loop Fx(xi) to FILE.svg or FILE.png (gnuplot)");
   sub->add_option("--merge-tolerance", opts->merge_tolerance, "merge bands whose weights differ by <= delta*f")
       ->transform(decimal_number());
-  sub->add_option("--capacity", opts->capacity, "fixed memory of 4, 8, 16, 32 or 64 bands (default 0: exact)")
+  sub->add_option("--capacity", opts->capacity,
+                  "fixed memory of 4, 8, 16, 32 or 64 bands (default 0: exact); with --bands: 16 or 64")
       ->transform(whole_number());
   sub->add_option("--substeps", opts->substeps,
                   "N straight sub-segments per path row, one output row each (a force cycle given by its\n"

@@ -65,6 +65,10 @@ std::string run_vector_history(const path_options& o, const path_setup& setup, c
     throw input_error(fmt::format("--max-increment = {} must be in (0, 1]", v.max_increment));
   if (v.springs < 1) throw input_error(fmt::format("--springs = {} must be >= 1", v.springs));
   if (v.bands && v.reference) throw input_error("--bands and --reference choose different models: give one");
+  if (v.capacity != 0 && !v.bands)
+    throw input_error(fmt::format("--capacity = {}: on two-component paths only the band engine (--bands) has one", v.capacity));
+  if (v.capacity != 0 && v.capacity != 16 && v.capacity != 64)
+    throw input_error(fmt::format("--capacity = {} with --bands must be 16 or 64 (or 0: exact)", v.capacity));
   const std::string source = o.path == "-" ? "<stdin>" : o.path;
   const auto path = read_vertices(text, source);
   double zeta_max = 0;
@@ -88,8 +92,13 @@ std::string run_vector_history(const path_options& o, const path_setup& setup, c
             }
           }
           if (v.bands) {
-            vector_contact model(law, o.friction, kappa);
-            return drive(model, law, path, o.plot, zeta_max, o.friction, kappa);
+            const auto run_bands = [&]<class Storage>(Storage) {
+              vector_contact<L, Storage> model(law, o.friction, kappa);
+              return drive(model, law, path, o.plot, zeta_max, o.friction, kappa);
+            };
+            if (v.capacity == 16) return run_bands(fixed_vector_bands<16>{});
+            if (v.capacity == 64) return run_bands(fixed_vector_bands<64>{});
+            return run_bands(dynamic_vector_bands{});
           }
           vector_spring_bed model(law, o.friction, kappa, zeta_max, static_cast<std::size_t>(v.springs));
           return drive(model, law, path, o.plot, zeta_max, o.friction, kappa);

@@ -13,6 +13,7 @@ struct vector_history_options {
   double max_increment = 0.01;///< reference: largest implicit increment, in fκζ_max and ζ_max
   int springs = 1000;         ///< spring bed: springs over [0, ζ_max]
   bool bands = false;         ///< the fast vector band engine (history/vector_tangential_law.hpp) instead of the bed
+  int capacity = 0;           ///< band engine: 0 (exact bookkeeping), 16 or 64 bands (--capacity)
 };
 
 /// Whether the path text asks for the two-component form (a column xi_x or Fx, Fy).

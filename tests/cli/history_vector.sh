@@ -85,6 +85,30 @@ assert len(two) == len(one) == 8
 for a, b in zip(two, one):
     assert a["Fx"] == b["Fx"] and a["dissipation"] == b["dissipation"] and float(a["Fy"]) == 0, (a, b)
 PY
+# --capacity 16 with --bands: the scalar engine's --capacity 16 digits on the line (a longer line,
+# so that both stacks fill and merge)
+python3 - "$work/long2.csv" "$work/long1.csv" <<'PY'
+import math, sys
+d = 0.3 * 1.2142857142857142 * 0.01
+with open(sys.argv[1], "w") as two, open(sys.argv[2], "w") as one:
+    two.write("zeta,xi_x,xi_y\n")
+    one.write("zeta,xi\n")
+    for k in range(120):
+        z, x = 0.004 + 5e-5 * k, 0.3 * math.sin(1.7 * k)  # loading steps of ever new weight
+        two.write(f"{z!r},{x * d!r},0\n")
+        one.write(f"{z!r},{x * d!r}\n")
+PY
+"$elfric" history "${law[@]}" --path "$work/long2.csv" --bands --capacity 16 > "$work/long2.out" || fail "bands, capacity 16"
+"$elfric" history "${law[@]}" --path "$work/long1.csv" --capacity 16 > "$work/long1.out" || fail "scalar, capacity 16"
+python3 - "$work/long2.out" "$work/long1.out" <<'PY' || fail "collinear bands against the scalar engine at capacity 16"
+import csv, sys
+two = list(csv.DictReader(open(sys.argv[1])))
+one = list(csv.DictReader(open(sys.argv[2])))
+assert len(two) == len(one) == 120
+assert max(int(r["bands"]) for r in one) == 16, "the scalar stack never filled"
+for a, b in zip(two, one):
+    assert a["Fx"] == b["Fx"] and a["dissipation"] == b["dissipation"], (a, b)
+PY
 
 expect_error() {  # name, message fragment, args...
   local name="$1" message="$2"
@@ -101,6 +125,8 @@ expect_error reference_scalar "needs the columns zeta,xi_x,xi_y" --path "$work/s
 expect_error bands_scalar "needs the columns zeta,xi_x,xi_y" --path "$work/scalar.csv" --bands
 expect_error bands_reference "choose different models" --path "$work/orbit.csv" --bands --reference
 expect_error force_control "displacement control only" --path "$work/orbit.csv" --control force
+expect_error capacity_bed "only the band engine" --path "$work/orbit.csv" --capacity 16
+expect_error capacity_bands "must be 16 or 64" --path "$work/orbit.csv" --bands --capacity 8
 printf 'zeta,xi_x\n0.01,0\n' > "$work/missing.csv"
 expect_error missing_column "must name the columns zeta, xi_x and xi_y" --path "$work/missing.csv"
 echo "history_vector: ok"
