@@ -15,15 +15,21 @@
 
 namespace elfric::bench {
 
+/// What contact_array sums so that the work cannot be elided; other force types (the vector
+/// section's) bring their own overload, found by ADL.
+inline double checksum(force_pair r) noexcept { return r.fz + r.fx; }
+
 /// Contact c follows lap c mod P of the path set from offset ((c / P)·977) mod L, so that
 /// neighbouring contacts are at unrelated points of their paths; the laps are closed, so
 /// time wraps round. One benchmark iteration is one time step of every contact: ns per
 /// contact-step is the iteration time over the contact count. The state array (contacts ×
 /// state size, megabytes for the engine) and the path array (P·L·16 bytes) are not cache-hot.
-template <class Method>
+/// `Sample` is the path point: `sample`, or the vector section's `vector_sample`.
+template <class Method, class Sample = sample>
 class contact_array {
  public:
-  contact_array(std::shared_ptr<const Method> method, const path_set& paths, std::size_t contacts)
+  template <class Paths>
+  contact_array(std::shared_ptr<const Method> method, const Paths& paths, std::size_t contacts)
       : method_(std::move(method)), mask_(paths.length - 1) {
     const std::size_t p = paths.variants.size();
     for (std::size_t c = 0; c < contacts; ++c) {
@@ -38,8 +44,7 @@ class contact_array {
     ensure_states();
     double sum = 0;
     for (std::size_t c = 0; c < lap_.size(); ++c) {
-      const force_pair r = method_->step(states_[c], lap_[c][(time_ + offset_[c]) & mask_]);
-      sum += r.fz + r.fx;
+      sum += checksum(method_->step(states_[c], lap_[c][(time_ + offset_[c]) & mask_]));
     }
     ++time_;
     return sum;
@@ -77,7 +82,7 @@ class contact_array {
 
   std::shared_ptr<const Method> method_;
   std::size_t mask_;
-  std::vector<const sample*> lap_;
+  std::vector<const Sample*> lap_;
   std::vector<std::size_t> offset_;
   std::vector<typename Method::state> states_;
   std::size_t time_ = 0;

@@ -24,6 +24,7 @@
 #include "methods.hpp"
 #include "paths.hpp"
 #include "report.hpp"
+#include "vector_section.hpp"
 
 namespace elfric::bench {
 namespace {
@@ -127,7 +128,9 @@ class suite {
   }
   void file_times(const std::map<std::string, double>& seconds_per_iteration) {
     for (const auto& [bench_name, seconds] : seconds_per_iteration) {
-      const double ns = 1e9 * seconds / steps_per_iteration_.at(bench_name);
+      const auto steps = steps_per_iteration_.find(bench_name);
+      if (steps == steps_per_iteration_.end()) continue;  // another section's benchmark
+      const double ns = 1e9 * seconds / steps->second;
       if (const auto t = target_.find(bench_name); t != target_.end()) table_[t->second.first][t->second.second].ns = ns;
       if (const auto t = length_target_.find(bench_name); t != length_target_.end())
         length_series_[t->second.first][t->second.second].ns = ns;
@@ -301,6 +304,8 @@ int main(int argc, char** argv) {
     suite b(cfg, s);
     register_methods(b, s);
     register_length_scaling(b, s);
+    vector_section vec(cfg.length, cfg.variants, cfg.contacts, cfg.state_budget, cfg.min_time, s.law, s.f, s.kappa,
+                       s.scale());
     if (!opt.profile.empty()) {
       if (!b.profile(opt.profile, opt.profile_steps)) usage_error(fmt::format("--profile = {}: no such benchmark", opt.profile));
       return 0;
@@ -313,6 +318,7 @@ int main(int argc, char** argv) {
     benchmark::RunSpecifiedBenchmarks(&reporter);
     benchmark::Shutdown();
     b.file_times(reporter.seconds_per_iteration);
+    vec.file_times(reporter.seconds_per_iteration);
 
     std::vector<const path_set*> kinds;
     for (const auto& ps : b.paths()) kinds.push_back(&ps);
@@ -321,7 +327,8 @@ int main(int argc, char** argv) {
     const auto batch = batch_throughput(kinds, cfg.batch_contacts, cfg.batch_warmup, cfg.batch_steps, engine, dem);
 
     report rep{cfg.mode, cfg.length, cfg.variants, cfg.contacts, load_before, load_average(),
-               b.methods(), b.table(), b.length_series(), batch, oblique_impacts(s, cfg.mode == "smoke")};
+               b.methods(), b.table(), b.length_series(), batch, oblique_impacts(s, cfg.mode == "smoke"),
+               vec.results()};
     if (!opt.json.empty()) write_atomically(opt.json, rep.json());
     if (!opt.tsv.empty()) write_atomically(opt.tsv, rep.tsv());
     if (!opt.markdown.empty()) write_atomically(opt.markdown, rep.markdown());

@@ -5,7 +5,6 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
-#include <limits>
 #include <map>
 #include <stdexcept>
 #include <string>
@@ -15,10 +14,10 @@
 
 #include "batch.hpp"
 #include "impact_accuracy.hpp"
+#include "json_number.hpp"
+#include "vector_report.hpp"
 
 namespace elfric::bench {
-
-constexpr double nan = std::numeric_limits<double>::quiet_NaN();
 
 /// One method on one path.
 struct cell {
@@ -33,9 +32,6 @@ struct point {
   double ns;
   double bytes;
 };
-
-/// JSON has no NaN or infinity: a non-finite number is written as null (and fails validation).
-inline std::string num(double v) { return std::isfinite(v) ? fmt::format("{:.6g}", v) : "null"; }
 
 /// Least-squares slope of log y against log x over the points with y > 0: y ∝ x^slope.
 inline double loglog_slope(const std::vector<double>& x, const std::vector<double>& y) {
@@ -79,6 +75,7 @@ struct report {
   std::map<std::string, std::vector<point>> length_series;
   std::vector<batch_result> batch;
   impact_accuracy impact;
+  vector_results vector;
 
   /// Over the paths: mean ns per step (each path has as many steps), the largest bytes and error.
   [[nodiscard]] cell overall(const std::string& m) const {
@@ -200,7 +197,7 @@ struct report {
       o += fmt::format("    {{\"method\": \"{}\", \"max_abs_error\": {}, \"psi_out\": [{}]}}{}\n", r.method,
                        num(r.max_error), join(r.psi_out), i + 1 < impact.rows().size() ? "," : "");
     }
-    o += "  ]}\n}\n";
+    o += "  ]},\n" + vector.json() + "\n}\n";
     return o;
   }
 
@@ -225,7 +222,7 @@ struct report {
                        p.at("walk").max_error, p.at("impact").max_error, p.at("fretting").max_error,
                        pareto(m) ? "yes" : "");
     }
-    return o;
+    return o + "\nTwo tangential components (the vector section):\n\n" + vector.markdown();
   }
 
   [[nodiscard]] std::string summary() const {
@@ -239,7 +236,7 @@ struct report {
     o += fmt::format("oblique impact (chi = {:.4f}, psi_in {} ... {}): max |psi_out - exact|\n", impact.chi(),
                      impact.psi_in().front(), impact.psi_in().back());
     for (const auto& r : impact.rows()) o += fmt::format("  {:<22} {:.3g}\n", r.method, r.max_error);
-    return o;
+    return o + vector.summary();
   }
 
  private:

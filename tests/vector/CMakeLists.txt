@@ -8,6 +8,7 @@ catch_discover_tests(elfric_vector_tests)
 # The table of docs/vector.md: every model against the radial reference on the named paths.
 add_executable(elfric_vector_table vector_table.cpp)
 target_link_libraries(elfric_vector_table PRIVATE elfric::elfric)
+target_include_directories(elfric_vector_table PRIVATE ${PROJECT_SOURCE_DIR}/bench)  # the 3D shortcut, shared with elfric-bench
 target_compile_options(elfric_vector_table PRIVATE ${ELFRIC_WARNINGS})
 
 # The engine's hot path does not allocate (counting operator new: its own executable; not with

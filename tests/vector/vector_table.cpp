@@ -13,7 +13,7 @@
 #include <elfric/history/vector_tangential_law.hpp>
 #include <elfric/laws/hertz.hpp>
 
-#include "dem_shortcut.hpp"
+#include "dem_shortcut_3d.hpp"  // bench/
 #include "named_paths.hpp"
 
 using namespace elfric;
@@ -71,7 +71,7 @@ int main(int argc, char** argv) {
     const run r = drive(ref, p, {}, [](const auto& m) { return m.dissipation(); }, &ref_forces);
     vector_spring_bed bed(law, f, kappa, zeta0, springs);
     const run b = drive(bed, p, ref_forces, [](const auto& m) { return m.dissipation(); });
-    test::dem_shortcut<hertz_law> dem(law, f, kappa);
+    bench::dem_shortcut_3d<hertz_law> dem(law, f, kappa);
     const run d = drive(dem, p, ref_forces, [](const auto& m) { return m.dissipation(); });
     vector_contact fast(law, f, kappa);
     const run e = drive(fast, p, ref_forces, [](const auto& m) { return m.dissipation(); });

@@ -1,12 +1,13 @@
 // SPDX-License-Identifier: MIT
 // The usual 3D DEM shortcut, for comparison: one tangential force vector, stiffness 8G*a, rescaled when a shrinks, clipped.
+// One copy for the table of docs/vector.md (tests/vector/vector_table.cpp) and elfric-bench's vector section.
 #pragma once
 #include <cmath>
 
 #include <elfric/history/vec2.hpp>
 #include <elfric/laws/normal_law.hpp>
 
-namespace elfric::test {
+namespace elfric::bench {
 
 /// LAMMPS GRANULAR `tangential mindlin_rescale/force` (gran_sub_mod_tangential.cpp), no
 /// damping, contact frame fixed: F ← F·a/a_prev when a < a_prev; F ← F + k_t Δξ with
@@ -14,9 +15,9 @@ namespace elfric::test {
 /// dissipation is what it implies: the work ∫ F·dξ (trapezoid over the steps) less the
 /// energy |F|²/(2k_t) it holds now.
 template <NormalLaw Law>
-class dem_shortcut {
+class dem_shortcut_3d {
  public:
-  dem_shortcut(Law law, double friction, double kappa) : law_(law), f_(friction), kappa_(kappa) {}
+  dem_shortcut_3d(Law law, double friction, double kappa) : law_(law), f_(friction), kappa_(kappa) {}
 
   void step(double zeta1, vec2 xi1) noexcept {
     const vec2 before = force_;
@@ -47,4 +48,4 @@ class dem_shortcut {
   double a_prev_ = 0, k_prev_ = 0, work_ = 0;
 };
 
-}  // namespace elfric::test
+}  // namespace elfric::bench
