@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// The vector section's two-component contact paths: a 2D random walk at constant ζ, and elliptic orbits with ζ varying a little (issue 17).
+// The vector section's two-component contact paths: a 2D random walk at constant ζ, elliptic orbits with ζ varying a little, oblique impacts in turning directions (issue 17).
 #pragma once
 #include <cmath>
 #include <cstddef>
@@ -21,12 +21,13 @@ struct vector_sample {
   vec2 xi;
 };
 
-enum class vector_path_kind { walk_2d, orbit };
+enum class vector_path_kind { walk_2d, orbit, impact_2d };
 
 constexpr std::string_view name(vector_path_kind k) noexcept {
   switch (k) {
     case vector_path_kind::walk_2d: return "walk-2d";
     case vector_path_kind::orbit: return "orbit";
+    case vector_path_kind::impact_2d: return "impact-2d";
   }
   return "?";
 }
@@ -64,6 +65,36 @@ inline std::vector<vector_sample> orbit(std::size_t length, path_scale s, std::m
   return out;
 }
 
+/// The scalar impact path of paths.hpp in two components: each impact of 128 steps has
+/// ζ = ζp sin(πt/T) (separated at t = 0), ξ = ξb + fκζp (r1 sin(2πt/T) ê1 + r2 (t/T) ê2) + noise,
+/// ê1, ê2 unit vectors at random angles: the swing and the drift of an impact in unrelated
+/// directions. The stack grows while ζ rises and reverses, so 16 bands fill (the scalar impact
+/// path fills them too) and the fixed stack merges. Laps need not close: t = 0 separates.
+inline std::vector<vector_sample> impact_2d(std::size_t length, path_scale s, std::mt19937_64& rng) {
+  const std::size_t period = std::min<std::size_t>(128, length / 2);
+  std::uniform_real_distribution<double> peak(0.5, 1.5), ratio(-1.2, 1.2), angle(0.0, 2 * std::numbers::pi);
+  std::normal_distribution<double> noise(0.0, 0.01);
+  std::vector<vector_sample> out(length);
+  vec2 base{}, swing{}, drift{};
+  double zp = 0;
+  for (std::size_t i = 0; i < length; ++i) {
+    const std::size_t t = i % period;
+    if (t == 0) {
+      base += s.slip0 * zp * drift;
+      zp = peak(rng);
+      const double r1 = ratio(rng), r2 = ratio(rng), a1 = angle(rng), a2 = angle(rng);
+      swing = {r1 * std::cos(a1), r1 * std::sin(a1)};
+      drift = {r2 * std::cos(a2), r2 * std::sin(a2)};
+    }
+    const double phase = static_cast<double>(t) / static_cast<double>(period);
+    const double zeta = s.zeta0 * zp * std::sin(std::numbers::pi * phase);
+    const vec2 jitter{noise(rng), noise(rng)};
+    const vec2 xi = base + s.slip0 * zp * (std::sin(2 * std::numbers::pi * phase) * swing + phase * drift + jitter);
+    out[i] = {t == 0 ? 0.0 : zeta, xi};
+  }
+  return out;
+}
+
 }  // namespace detail
 
 /// `variants` closed laps of `length` steps, seeded from (kind, variant index) apart from the
@@ -81,6 +112,7 @@ inline vector_path_set make_vector_paths(vector_path_kind kind, std::size_t leng
     switch (kind) {
       case vector_path_kind::walk_2d: set.variants.push_back(detail::walk_2d(length, s, rng)); break;
       case vector_path_kind::orbit: set.variants.push_back(detail::orbit(length, s, rng)); break;
+      case vector_path_kind::impact_2d: set.variants.push_back(detail::impact_2d(length, s, rng)); break;
     }
   }
   return set;

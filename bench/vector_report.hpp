@@ -24,9 +24,10 @@ struct vector_results {
   std::vector<std::string> methods;  ///< in registration order
   std::vector<std::string> kinds;    ///< path kinds, in registration order
   std::map<std::string, std::map<std::string, vector_cell>> table;
-  /// max |F − F_reference| / (f F_z) over the laps from a fresh contact, per path kind.
+  /// max |F − F_reference| / (f F_z) over the laps from a fresh contact, per path kind, and
+  /// max |F − F_reference| / (f·max F_z of the lap).
   std::string merge_method, merge_reference;
-  std::map<std::string, double> merge_error;
+  std::map<std::string, double> merge_error, merge_error_vs_peak;
 
   /// The ratios reported: numerator over denominator, per path and over all paths.
   struct ratio_def {
@@ -47,9 +48,9 @@ struct vector_results {
     for (const auto& [k, c] : table.at(m)) most = std::isnan(c.bytes) ? c.bytes : std::max(most, c.bytes);
     return most;
   }
-  [[nodiscard]] double max_merge_error() const {
+  [[nodiscard]] static double largest(const std::map<std::string, double>& per_kind) {
     double most = 0;
-    for (const auto& [k, e] : merge_error) most = std::isnan(e) ? e : std::max(most, e);
+    for (const auto& [k, e] : per_kind) most = std::isnan(e) ? e : std::max(most, e);
     return most;
   }
   [[nodiscard]] double ratio(const ratio_def& r, const std::string& kind = "") const {
@@ -84,10 +85,12 @@ struct vector_results {
         o += fmt::format("{}\"{}\": {}", j ? ", " : "", kinds[j], num(ratio(r, kinds[j])));
       o += fmt::format("}}}}{}\n", i + 1 < ratios.size() ? "," : "");
     }
-    o += fmt::format("    ],\n    \"merge_error\": {{\"method\": \"{}\", \"reference\": \"{}\", \"max_error\": {}, \"paths\": {{",
-                     merge_method, merge_reference, num(max_merge_error()));
+    o += fmt::format("    ],\n    \"merge_error\": {{\"method\": \"{}\", \"reference\": \"{}\", \"max_error\": {}, "
+                     "\"max_error_vs_peak\": {}, \"paths\": {{",
+                     merge_method, merge_reference, num(largest(merge_error)), num(largest(merge_error_vs_peak)));
     for (std::size_t j = 0; j < kinds.size(); ++j)
-      o += fmt::format("{}\"{}\": {}", j ? ", " : "", kinds[j], num(merge_error.at(kinds[j])));
+      o += fmt::format("{}\"{}\": {{\"max_error\": {}, \"max_error_vs_peak\": {}}}", j ? ", " : "", kinds[j],
+                       num(merge_error.at(kinds[j])), num(merge_error_vs_peak.at(kinds[j])));
     o += "}}\n  }";
     return o;
   }
@@ -113,8 +116,11 @@ struct vector_results {
       for (const auto& k : kinds) o += fmt::format(" {:.2f} |", ratio(r, k));
       o += "\n";
     }
-    o += fmt::format("\n{} against {}: max |F - F_ref| / (f F_z) = {:.2e}", merge_method, merge_reference, max_merge_error());
+    o += fmt::format("\n{} against {}: max |F - F_ref| / (f F_z) = {:.2e}", merge_method, merge_reference,
+                     largest(merge_error));
     for (const auto& k : kinds) o += fmt::format(" ({} {:.2e})", k, merge_error.at(k));
+    o += fmt::format("; against f max F_z of the lap {:.2e}", largest(merge_error_vs_peak));
+    for (const auto& k : kinds) o += fmt::format(" ({} {:.2e})", k, merge_error_vs_peak.at(k));
     return o + "\n";
   }
 
@@ -127,7 +133,8 @@ struct vector_results {
       for (const auto& k : kinds) o += fmt::format(" ({} {:.3g})", k, ratio(r, k));
       o += "\n";
     }
-    o += fmt::format("merge error of {} against {}: {:.3g}\n", merge_method, merge_reference, max_merge_error());
+    o += fmt::format("merge error of {} against {}: {:.3g} of f F_z, {:.3g} of f max F_z\n", merge_method, merge_reference,
+                     largest(merge_error), largest(merge_error_vs_peak));
     return o;
   }
 };

@@ -33,21 +33,32 @@ double peak_bytes(const Method& method, const vector_path_set& paths) {
   return static_cast<double>(peak);
 }
 
-/// max |F − F_ref| / (f F_z) over every lap from a fresh contact, the points in contact
-/// (non-finite F counts as infinite): the error a fixed stack's merging adds (untimed).
+/// The error a fixed stack's merging adds, on every lap from a fresh contact (untimed):
+/// max |F − F_ref| / (f F_z) over the points in contact, and max |F − F_ref| / (f·max F_z of
+/// the lap), the scalar section's "error vs peak" (a small F_z near the end of an impact
+/// magnifies the first). A non-finite F counts as infinite.
+struct merge_difference {
+  double max_error = 0;
+  double max_error_vs_peak = 0;
+};
 template <class Method, class Reference>
-double max_difference(const Method& method, const Reference& reference, const vector_path_set& paths, double f) {
-  double worst = 0;
+merge_difference max_difference(const Method& method, const Reference& reference, const vector_path_set& paths,
+                                double f) {
+  merge_difference d;
   for (const auto& lap : paths.variants) {
     auto s = method.make_state();
     auto r = reference.make_state();
+    double worst = 0, peak_fz = 0;
     for (const vector_sample& p : lap) {
       const vector_force a = method.step(s, p), b = reference.step(r, p);
-      if (!std::isfinite(a.f.x) || !std::isfinite(a.f.y)) return INFINITY;
-      if (b.fz > 0) worst = std::max(worst, norm(a.f - b.f) / (f * b.fz));
+      if (!std::isfinite(a.f.x) || !std::isfinite(a.f.y)) return {INFINITY, INFINITY};
+      if (b.fz > 0) d.max_error = std::max(d.max_error, norm(a.f - b.f) / (f * b.fz));
+      worst = std::max(worst, norm(a.f - b.f));
+      peak_fz = std::max(peak_fz, b.fz);
     }
+    d.max_error_vs_peak = std::max(d.max_error_vs_peak, worst / (f * peak_fz));
   }
-  return worst;
+  return d;
 }
 
 /// Registers `vector/<method>/<path>` benchmarks on the DEM host loop of fixture.hpp (the
@@ -59,7 +70,7 @@ class vector_section {
   vector_section(std::size_t length, std::size_t variants, std::size_t contacts, std::size_t state_budget,
                  double min_time, const hertz_law& law, double f, double kappa, path_scale scale)
       : contacts_(contacts), state_budget_(state_budget), min_time_(min_time) {
-    for (vector_path_kind k : {vector_path_kind::walk_2d, vector_path_kind::orbit})
+    for (vector_path_kind k : {vector_path_kind::walk_2d, vector_path_kind::orbit, vector_path_kind::impact_2d})
       paths_.push_back(make_vector_paths(k, length, variants, scale));
     results_.length = length;
     results_.variants = variants;
@@ -80,8 +91,11 @@ class vector_section {
                        {"vector-dynamic", "dem-shortcut-3d"}};
     results_.merge_method = "vector-capacity-16";
     results_.merge_reference = "vector-dynamic";
-    for (const auto& ps : paths_)
-      results_.merge_error[std::string(name(ps.kind))] = max_difference(fixed, dynamic, ps, f);
+    for (const auto& ps : paths_) {
+      const merge_difference d = max_difference(fixed, dynamic, ps, f);
+      results_.merge_error[std::string(name(ps.kind))] = d.max_error;
+      results_.merge_error_vs_peak[std::string(name(ps.kind))] = d.max_error_vs_peak;
+    }
   }
 
   void file_times(const std::map<std::string, double>& seconds_per_iteration) {
