@@ -170,9 +170,9 @@ class collecting_reporter : public benchmark::ConsoleReporter {
 };
 
 template <std::size_t N>
-auto capacity(const setting& s, bool energy = false) {
-  return [&s, energy](const path_set&) {
-    return std::make_shared<engine_method<fixed_bands<N>>>(s.law, s.f, s.kappa, history_options{0, energy});
+auto capacity(const setting& s, bool energy = false, merge_rule rule = merge_rule::least_bound) {
+  return [&s, energy, rule](const path_set&) {
+    return std::make_shared<engine_method<fixed_bands<N>>>(s.law, s.f, s.kappa, history_options{0, energy, rule});
   };
 }
 
@@ -189,6 +189,10 @@ void register_methods(suite& b, const setting& s) {
   b.add("capacity-16", capacity<16>(s));
   b.add("capacity-32", capacity<32>(s));
   b.add("capacity-16+energy", capacity<16>(s, true));
+  // merge_rule::force_relative (issue 15, item 3; docs/history.md, "merging")
+  b.add("capacity-4-relative", capacity<4>(s, false, merge_rule::force_relative));
+  b.add("capacity-8-relative", capacity<8>(s, false, merge_rule::force_relative));
+  b.add("capacity-16-relative", capacity<16>(s, false, merge_rule::force_relative));
   for (int e = 2; e <= 8; ++e) b.add(fmt::format("merge-1e-{}", e), dynamic(std::pow(10.0, -e), false));
   for (std::size_t n : {100, 1000, 10000})
     b.add(fmt::format("spring-bed-{}", n), [&s, n](const path_set& ps) {
@@ -228,6 +232,8 @@ impact_accuracy oblique_impacts(const setting& s, bool smoke) {
   acc.add("capacity-8", engine(fixed_bands<8>{}, 0));
   acc.add("capacity-16", engine(fixed_bands<16>{}, 0));
   acc.add("capacity-32", engine(fixed_bands<32>{}, 0));
+  acc.add("capacity-16-relative", engine_method<fixed_bands<16>>(s.law, s.f, s.kappa,
+                                                                  history_options{0, false, merge_rule::force_relative}));
   acc.add("merge-1e-2", engine(dynamic_bands{}, 1e-2));
   acc.add("merge-1e-4", engine(dynamic_bands{}, 1e-4));
   for (std::size_t n : {std::size_t{100}, std::size_t{1000}})

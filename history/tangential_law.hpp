@@ -17,6 +17,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <limits>
+#include <optional>
 #include <utility>
 
 #include <boost/math/tools/roots.hpp>
@@ -45,9 +46,16 @@ struct tangent_stiffness {
   double dfx_dzeta_unloading;  ///< ∂F_x/∂ζ at fixed ξ for decreasing ζ
 };
 
+/// Which pair a full fixed-capacity stack merges, and how (docs/history.md, "merging").
+enum class merge_rule {
+  least_bound,     ///< the least Σ|Δw|·span, span-weighted weight, during the step: F_x unchanged now
+  force_relative,  ///< the least error over F at the pair's level, width-weighted, when a step starts (impacts)
+};
+
 struct history_options {
   double merge_tolerance = 0;    ///< δ: merge bands whose weights differ by <= δ·f (0: never)
   bool track_dissipation = true; ///< exact dissipation per step (about 2× the cost of a step)
+  merge_rule full_stack_merge = merge_rule::least_bound;  ///< fixed capacity only
 };
 
 template <NormalLaw Law>
@@ -59,7 +67,8 @@ class tangential_law {
         f_(detail::require_zero_or_normal("tangential law", "friction coefficient f", friction_coefficient)),
         kappa_(detail::require_normal_positive("tangential law", "kappa", compliance_ratio)),
         delta_(detail::require_nonnegative("tangential law", "merge tolerance", options.merge_tolerance)),
-        track_(options.track_dissipation && Law::has_finite_approach) {}
+        track_(options.track_dissipation && Law::has_finite_approach),
+        force_relative_(options.full_stack_merge == merge_rule::force_relative) {}
 
   [[nodiscard]] const Law& law() const noexcept { return law_; }
   [[nodiscard]] double friction_coefficient() const noexcept { return f_; }
@@ -116,8 +125,12 @@ class tangential_law {
     const double lambda1 = approach(law_, normal_force);
     if (!(lambda1 > 0) || !std::isfinite(lambda1))
       throw model_error(fmt::format("force control: the law {} gives no approach for Fz = {}", law_.name(), normal_force));
+    // merge_rule::force_relative: a merge moves F_x, so a full stack merges before the solve,
+    // not during the step (on a copy until the solve succeeds: a refused step leaves the state alone).
+    std::optional<contact_state<S>> merged;
+    if (force_relative_ && st.bands.full()) make_room(merged.emplace(st));
     // Δξ is solved and applied relative to the segment: ξ may be far larger than the slip.
-    const double dxi = displacement_for_force(st, lambda1, tangential_force, normal_force);
+    const double dxi = displacement_for_force(merged ? *merged : st, lambda1, tangential_force, normal_force);
     // From apart (a stored ζ0 < 0) only the part of the segment beyond ζ = 0 moves the contact
     // (in_contact_part): the segment's own Δξ is larger, so that a displacement replay agrees.
     const bool from_apart = st.bands.empty() && st.lambda < 0;
@@ -128,7 +141,10 @@ class tangential_law {
       throw model_error(fmt::format("force control: the segment from zeta = {}, xi = {} to Fz = {}, Fx = {} needs a "
                                     "displacement xi beyond the range of double",
                                     st.lambda, st.xi, normal_force, tangential_force));
-    return advance(st, lambda1, xi1, dxi);
+    if (!merged) return advance(st, lambda1, xi1, dxi);
+    const step_result result = advance(*merged, lambda1, xi1, dxi);
+    st = *merged;
+    return result;
   }
 
   /// Proportional loading dF_x = tanβ dF_z from the current state to F_z1 (the paper's
@@ -237,6 +253,7 @@ class tangential_law {
       st.tangential_force = 0;
       return {step_regime::separated, 0};
     }
+    if (force_relative_ && st.bands.full()) make_room(st);  // before the step (force control: before its solve)
     double rest;  // the part of Δξ the memory must take up by slip
     if (lambda1 > lambda0) {
       const double width = lambda1 - lambda0;
@@ -303,7 +320,10 @@ class tangential_law {
   template <class S>
   void push_top(contact_state<S>& st, double level, double weight, double width, double span) const noexcept {
     auto& bands = st.bands;
-    if (bands.full()) merge_cheapest(st, level);
+    if (bands.full()) {
+      if (force_relative_) merge_force_relative(st, level, bands.size());  // not reached: make_room came first
+      else merge_cheapest(st, level);
+    }
     const band& below = bands.back();
     bands.push_back({level, weight, 0, below.force_below + below.weight * below.force_span, 0});
     st.top_width = width;
@@ -355,9 +375,9 @@ class tangential_law {
     return std::min(sum, 2 * f_ * law_.force(st.lambda));
   }
 
-  /// A full stack merges the adjacent pair whose merge bound Σ|Δw|·span is least, with the
-  /// span-weighted weight (F_x unchanged now); merge_error books what it can change later.
-  /// top_end: the top of the current top band (the level of the band about to be pushed).
+  /// merge_rule::least_bound: a full stack merges the adjacent pair whose merge bound Σ|Δw|·span
+  /// is least, with the span-weighted weight (F_x unchanged now); merge_error books what it can
+  /// change later. top_end: the top of the current top band (the level of the band about to be pushed).
   template <class S>
   void merge_cheapest(contact_state<S>& st, double top_end) const noexcept {
     auto& bands = st.bands;
@@ -379,6 +399,96 @@ class tangential_law {
     lo.force_span += hi.force_span;
     bands.erase_above(best);
     book_merge(st, lo, cost);
+  }
+
+  /// merge_rule::force_relative: merges the adjacent pair among the first `count` bands whose
+  /// error is least relative to the normal force at which it can show (docs/history.md,
+  /// "merging"); make_room calls it when a step starts. The merged weight is the width-weighted
+  /// mean, which keeps what the pair's springs carry below it (c = 0): once λ falls below the
+  /// pair, the springs below are exact with respect to this merge, so an error made high in an
+  /// impact is not left on the bottom springs, where unloading meets it at a small F_z. The
+  /// merge moves F_x by J = Σ(w̄ − w_k)·span_k (second order), which merge_error's `inside`
+  /// bounds (the exact springs' force is the pair's); the bands above absorb J in force_below.
+  /// Candidate i (bands i, i + 1, the lower at level α) costs its `inside`, with F'(α)
+  /// extrapolated from the pair's mean slopes, over F(α): the smallest F_z at which any of it is
+  /// visible (for the bottom pair, F(0) = 0, over F at its middle boundary). O(size), two
+  /// divisions, one law evaluation (merge_error's for the pair chosen).
+  /// top_end: the top of the current top band (the level of the band about to be pushed).
+  template <class S>
+  void merge_force_relative(contact_state<S>& st, double top_end, std::size_t count) const noexcept {
+    auto& bands = st.bands;
+    const std::size_t n = bands.size();
+    // Levels in units of top_end and forces in units of F(top_end) = Σ spans: the cross products
+    // below are of numbers <= 1, which neither overflow nor underflow at extreme scales.
+    double total = 0;
+    for (std::size_t i = 0; i < n; ++i) total += bands[i].force_span;
+    const double rl = 1 / top_end, rf = total > 0 ? 1 / total : 0.0;
+    // cost_i = num_i / den_i, compared as num_i·den_best < num_best·den_i (no division per pair);
+    // 1/0 is the infinite cost of the start (and of a pair with error but no force below it).
+    std::size_t best = 0;
+    double best_num = 1, best_den = 0;
+    double force_level = 0;  // F(level_i) / total: the spans telescope
+    for (std::size_t i = 0; i + 1 < count; ++i) {
+      const band& lo = bands[i];
+      const band& hi = bands[i + 1];
+      const double l1 = (hi.level - lo.level) * rl;
+      const double l2 = ((i + 2 < n ? bands[i + 2].level : top_end) - hi.level) * rl;
+      const double s1 = lo.force_span * rf, s2 = hi.force_span * rf;
+      const double dw = std::abs(lo.weight - hi.weight);
+      const double l = l1 + l2;
+      double num, den;
+      if (i == 0) {  // K = F'(0) = 0: inside = |Δw|(L2 S1 + L1 S2)/(L1 + L2)
+        num = dw * (l2 * s1 + l1 * s2) * l;
+        den = l * l * s1;
+      } else {
+        // S1 − L1 K and S2 − L2 K with K = F'(α) extrapolated linearly from the mean slopes
+        // S1/L1 and S2/L2: (S2 L1 − S1 L2)·L1/(L2 L), (S2 L1 − S1 L2)(2L1 + L2)/(L1 L); then
+        // inside = |Δw|(S2 L1 − S1 L2)(3L1 + L2)/L².
+        num = dw * std::max(0.0, s2 * l1 - s1 * l2) * (3 * l1 + l2);
+        den = l * l * force_level;
+      }
+      if (!(num > 0)) num = 0, den = 1;  // nothing to lose (zero-width bands, a linear F)
+      if (num * best_den < best_num * den) best_num = num, best_den = den, best = i;
+      force_level += s1;
+    }
+    band& lo = bands[best];
+    const band& hi = bands[best + 1];
+    const double l1 = hi.level - lo.level;
+    const double l2 = (best + 2 < n ? bands[best + 2].level : top_end) - hi.level;
+    // The mean of two weights |w| <= f stays in [−f, f]; the clamp removes its rounding.
+    const double w = l1 + l2 > 0 ? std::clamp((lo.weight * l1 + hi.weight * l2) / (l1 + l2), -f_, f_)
+                                 : merged_weight(lo.weight, lo.force_span, hi.weight, hi.force_span);
+    const merge_cost cost = merge_error(lo.level, lo.weight, l1, lo.force_span, hi.weight, l2, hi.force_span, w);
+    const double jump = (w - lo.weight) * lo.force_span + (w - hi.weight) * hi.force_span;
+    lo.merge_error += hi.merge_error;
+    lo.weight = w;
+    lo.force_span += hi.force_span;
+    bands.erase_above(best);
+    for (std::size_t k = best + 1; k < bands.size(); ++k) bands[k].force_below += jump;
+    book_merge(st, lo, cost);
+  }
+
+  /// A full stack merges when a step starts, not during it: force control solves for the Δξ
+  /// that ends with the target F_x on the state it starts from, and a merge moves F_x (by J), so
+  /// a displacement replay of a force-controlled path must merge at the same point. A step that
+  /// starts with a free place pushes at most one band net (a push after a slip follows a pop):
+  /// push_top's merge is then never needed (it stays as a guard).
+  template <class S>
+  [[gnu::noinline]] void make_room(contact_state<S>& st) const noexcept {
+    auto& bands = st.bands;
+    if (!bands.full()) return;
+    band& top = bands.back();
+    top.force_span = st.top_span;  // final for the merge; the top band's own is otherwise unused
+    const double top_level = top.level;
+    // The top band is still open (the step may extend, cut or slip into it): it merges only
+    // when it must (two places)
+    merge_force_relative(st, st.lambda, bands.size() > 2 ? bands.size() - 1 : bands.size());
+    const band& now = bands.back();
+    if (now.level != top_level) {  // the top pair merged: the merged band is the top band
+      st.top_width += top_level - now.level;
+      st.top_span = now.force_span;
+    }
+    st.tangential_force = now.force_below + now.weight * st.top_span;
   }
 
   /// Drops the memory above λ1 (< λ); returns what it carried, κ ∫_{λ1}^{λ} w.
@@ -692,6 +802,7 @@ class tangential_law {
   Law law_;
   double f_, kappa_, delta_;
   bool track_;
+  bool force_relative_;
 };
 
 }  // namespace elfric

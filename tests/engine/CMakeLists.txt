@@ -1,6 +1,7 @@
 # SPDX-License-Identifier: MIT
 # Issue 11: the engine at exact coincidences, long ±Q cycling, the exception fuzz, the error bound.
-add_executable(elfric_engine_tests test_coincidence.cpp test_cycling.cpp test_fuzz.cpp test_engine_items.cpp test_error_bound.cpp)
+add_executable(elfric_engine_tests test_coincidence.cpp test_cycling.cpp test_fuzz.cpp test_engine_items.cpp test_error_bound.cpp
+                   test_merge_policy.cpp)
 target_link_libraries(elfric_engine_tests PRIVATE elfric::elfric Catch2::Catch2WithMain)
 target_compile_options(elfric_engine_tests PRIVATE ${ELFRIC_WARNINGS})
 # Cases tagged [long] (the 10⁵-cycle runs) carry the ctest label `long`, which the sanitizer

@@ -42,18 +42,22 @@ void check_path(const tangential_law<Law>& engine, const tangential_law<Law>& ex
 
 TEST_CASE("error bound on random paths", "[engine][error_bound]") {
   // 300 random 60-segment paths (history_paths.hpp) for Hertz and a cone-like power law, the
-  // three fixed capacities and δ = 1e-2 merging on dynamic storage.
+  // three fixed capacities with either merge rule and δ = 1e-2 merging on dynamic storage.
   const hertz_law hertz(1.0, 1.0);
   const power_law cone_like(1.0, 1.0, 1.3);
   std::mt19937_64 rng(17);
   const auto run = [&](const auto& law) {
     const tangential_law exact(law, f, kappa);
     const tangential_law tolerant(law, f, kappa, history_options{1e-2, true});
+    const tangential_law relative(law, f, kappa, history_options{0, true, merge_rule::force_relative});
     for (int p = 0; p < 300; ++p) {
       const auto path = elfric::testing::random_path(rng, 60, f, kappa);
       check_path<std::decay_t<decltype(law)>, fixed_bands<4>>(exact, exact, path);
       check_path<std::decay_t<decltype(law)>, fixed_bands<8>>(exact, exact, path);
       check_path<std::decay_t<decltype(law)>, fixed_bands<16>>(exact, exact, path);
+      check_path<std::decay_t<decltype(law)>, fixed_bands<4>>(relative, exact, path);
+      check_path<std::decay_t<decltype(law)>, fixed_bands<8>>(relative, exact, path);
+      check_path<std::decay_t<decltype(law)>, fixed_bands<16>>(relative, exact, path);
       check_path<std::decay_t<decltype(law)>, dynamic_bands>(tolerant, exact, path);
     }
   };
