@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <random>
 #include <vector>
 
 #include <catch2/catch.hpp>
@@ -101,4 +102,38 @@ TEST_CASE("Force-relative merges on bench paths", "[engine][merge]") {
   for (const merge_errors& e : {impact, walk, fretting, decaying}) CHECK(e.beyond_bound == 0);
   // The default rule does not pass the impact limit (this case's reason to exist).
   CHECK(errors_on<16>(bench::path_kind::impact, merge_rule::least_bound).vs_current > 1e-2);
+}
+
+TEST_CASE("Force-relative merges: force control", "[engine][merge]") {
+  // Under force control a force_relative state ends each step on its target (the merge comes
+  // before the solve), its (ζ, ξ) path replays under displacement control to the same F_x, and
+  // the exact engine on that path stays within error_bound.
+  const hertz_law law(1.0, 1.0);
+  const double f = 0.3, kappa = 1.5, p0 = law.force(1.0);
+  const tangential_law engine(law, f, kappa, {.merge_tolerance = 0, .track_dissipation = true,
+                                              .full_stack_merge = merge_rule::force_relative});
+  const auto run = [&]<class State>(State) {
+    std::mt19937_64 rng(15);
+    std::uniform_real_distribution<double> load(0.2, 1.5), share(-0.95, 0.95);
+    State st;
+    struct vertex { double lambda, xi, fx, bound; };
+    std::vector<vertex> path;
+    for (int i = 0; i < 3000; ++i) {
+      const double fz = load(rng) * p0, fx = share(rng) * f * fz;
+      engine.step_force(st, fz, fx);
+      REQUIRE(std::abs(st.tangential_force - fx) <= 1e-12 * f * p0);
+      path.push_back({st.lambda, st.xi, st.tangential_force, st.error_bound});
+    }
+    State same;
+    dynamic_state exact;
+    const tangential_law exact_engine(law, f, kappa);
+    for (const vertex& v : path) {
+      engine.step(same, v.lambda, v.xi);
+      exact_engine.step(exact, v.lambda, v.xi);
+      REQUIRE(std::abs(same.tangential_force - v.fx) <= 1e-12 * f * p0);
+      REQUIRE(std::abs(v.fx - exact.tangential_force) <= v.bound + 1e-12 * f * p0);
+    }
+  };
+  run(fixed_state<4>{});
+  run(fixed_state<16>{});
 }
