@@ -93,8 +93,8 @@ void run_displacement(const tangential_law<Law>& engine, double lambda0) {
 }
 
 template <class Law, class S>
-void coincidences(const Law& law, double lambda0) {
-  const tangential_law engine(law, 0.3, 1.5);
+void coincidences(const Law& law, double lambda0, merge_rule rule = merge_rule::least_bound) {
+  const tangential_law engine(law, 0.3, 1.5, {.merge_tolerance = 0, .track_dissipation = true, .full_stack_merge = rule});
   const double p0 = law.force(lambda0);
   const auto path = run_force<Law, S>(engine, p0);
   if constexpr (Law::has_finite_approach) {
@@ -107,7 +107,7 @@ void coincidences(const Law& law, double lambda0) {
 
 TEMPLATE_LIST_TEST_CASE("coincidence family", "[engine][coincidence]", elfric::test::all_laws) {
   // Every sample of every law at the middle of its grid, for fixed_state<4> (merging all the
-  // time), fixed_state<16> and the exact dynamic_state.
+  // time), fixed_state<16> and the exact dynamic_state; the fixed states with both merge rules.
   using L = TestType;
   for (const L& law : elfric::test::law_samples<L>::make()) {
     const auto lambdas = elfric::test::sample_lambdas(law);
@@ -115,6 +115,8 @@ TEMPLATE_LIST_TEST_CASE("coincidence family", "[engine][coincidence]", elfric::t
     INFO(law.name() << ", lambda0 = " << lambda0);
     coincidences<L, fixed_bands<4>>(law, lambda0);
     coincidences<L, fixed_bands<16>>(law, lambda0);
+    coincidences<L, fixed_bands<4>>(law, lambda0, merge_rule::force_relative);
+    coincidences<L, fixed_bands<16>>(law, lambda0, merge_rule::force_relative);
     coincidences<L, dynamic_bands>(law, lambda0);
   }
 }

@@ -47,9 +47,9 @@ std::vector<double> adversarial(double s) {
 }
 
 template <class Law, class S>
-void fuzz(const Law& law, double lambda0, std::mt19937_64& rng) {
+void fuzz(const Law& law, double lambda0, std::mt19937_64& rng, merge_rule rule = merge_rule::least_bound) {
   const double f = 0.3, p0 = law.force(lambda0), xi0 = f * 1.5 * lambda0;
-  const tangential_law engine(law, f, 1.5);
+  const tangential_law engine(law, f, 1.5, {.merge_tolerance = 0, .track_dissipation = true, .full_stack_merge = rule});
   const auto zetas = adversarial(lambda0), xis = adversarial(xi0), fzs = adversarial(p0), fxs = adversarial(f * p0);
   std::uniform_int_distribution<std::size_t> pick(0, zetas.size() - 1);
   std::uniform_real_distribution<double> unit(-1.0, 1.0);
@@ -116,6 +116,7 @@ TEMPLATE_LIST_TEST_CASE("exception fuzz", "[engine][fuzz]", fuzzed_laws) {
     const double lambda0 = lambdas[lambdas.size() / 2];
     INFO(law.name());
     fuzz<L, fixed_bands<4>>(law, lambda0, rng);
+    fuzz<L, fixed_bands<4>>(law, lambda0, rng, merge_rule::force_relative);
     fuzz<L, dynamic_bands>(law, lambda0, rng);
   }
 }
