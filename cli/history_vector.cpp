@@ -77,7 +77,7 @@ std::string run_vector_history(const path_options& o, const path_setup& setup, c
   return std::visit(
       [&](const auto& law) -> std::string {
         using L = std::decay_t<decltype(law)>;
-        if constexpr (L::dimension != law_dimension::three_d || !L::has_finite_approach) {
+        if constexpr (!two_component_law<L>) {
           throw input_error(fmt::format("law {}: two-component paths need an axisymmetric (3D) law", law.name()));
         } else {
           const double kappa = compliance_ratio_for(law, setup.pair, o.kappa);

@@ -36,6 +36,12 @@
 
 namespace elfric {
 
+/// The laws a host drives with two tangential components: axisymmetric (3D) with a finite
+/// approach, where ξ ∈ R² is a rigid shift in the contact plane (docs/vector.md). The engine
+/// itself computes with any law that has a finite approach (its collinear tests use them all).
+template <class Law>
+inline constexpr bool two_component_law = Law::has_finite_approach && Law::dimension == law_dimension::three_d;
+
 /// What a two-component step did.
 struct vector_step_result {
   step_regime regime;

@@ -35,10 +35,7 @@ using any_vector_engine = vector_engines_of<any_law>::type;
 using any_vector_state = std::variant<dynamic_vector_state, fixed_vector_state<16>, fixed_vector_state<64>>;
 
 template <class Engine>
-constexpr bool two_components_ok = [] {
-  using L = std::decay_t<decltype(std::declval<Engine>().law())>;
-  return L::has_finite_approach && L::dimension == law_dimension::three_d;
-}();
+constexpr bool two_components_ok = two_component_law<std::decay_t<decltype(std::declval<Engine>().law())>>;
 
 any_vector_state virgin_vector_state(std::optional<int> capacity) {
   if (!capacity) return dynamic_vector_state{};
@@ -61,7 +58,7 @@ std::shared_ptr<py_vector_engine> make_vector_engine(const py_law& law, double f
   virgin_vector_state(capacity);  // validates the capacity
   any_vector_engine engine = std::visit([&](const auto& l) -> any_vector_engine {
     using L = std::decay_t<decltype(l)>;
-    if constexpr (!L::has_finite_approach || L::dimension != law_dimension::three_d)
+    if constexpr (!two_component_law<L>)
       throw std::invalid_argument(fmt::format("VectorTangentialLaw: law {} is not axisymmetric (3D) with a finite "
                                               "approach; two tangential components need one", law.name));
     else
