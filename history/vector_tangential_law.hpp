@@ -78,7 +78,7 @@ class vector_tangential_law {
   }
   template <class S>
   [[nodiscard]] double normal_force(const vector_contact_state<S>& st) const noexcept {
-    return scalar_.law_.force(st.lambda);
+    return scalar_.parameters().law.force(st.lambda);
   }
 
  private:
@@ -103,13 +103,13 @@ class vector_tangential_law {
   template <class S>
   front locate(const S& bands, std::size_t count, double upper, double first_extent, double first_span, double above,
                vec2 rest) const noexcept {
-    const double f = scalar_.f_, kappa = scalar_.kappa_;
+    const double f = scalar_.parameters().f, kappa = scalar_.parameters().kappa;
     // P = R + κ ∫_{upper}^{λ} w_old = e (fκ·above + remaining) + e⊥ perp, e = R/|R|: in the
     // collinear case perp stays 0 and `remaining` is the scalar engine's.
     const double n = norm(rest);
     const vec2 e{rest.x / n, rest.y / n}, e_perp{-e.y, e.x};
     double remaining = n, perp = 0, above_span = 0;
-    const double tol = tangential_law<Law>::walk_rounding * n;
+    const double tol = detail::walk_rounding * n;
     for (std::size_t j = count; j-- > 0;) {
       const vector_band& t = bands[j];
       const bool first = j + 1 == count;
@@ -178,8 +178,8 @@ class vector_tangential_law {
   };
   template <class S>
   cut_plan plan_cut(const vector_contact_state<S>& st, double lambda1) const noexcept {
-    const Law& law = scalar_.law_;
-    const double kappa = scalar_.kappa_;
+    const Law& law = scalar_.parameters().law;
+    const double kappa = scalar_.parameters().kappa;
     const auto& bands = st.bands;
     std::size_t j = bands.size();
     if (bands[j - 1].level < lambda1) {  // within the top band: its width shrinks by the fall
@@ -213,7 +213,7 @@ class vector_tangential_law {
   /// turned into the half plane x > 0 (or y > 0 on the y axis): (1, 0) on paths along ±x.
   template <class S>
   vec2 slip_direction(const vector_contact_state<S>& st, double lambda1, vec2 dxi) const noexcept {
-    const double f = scalar_.f_, kappa = scalar_.kappa_;
+    const double f = scalar_.parameters().f, kappa = scalar_.parameters().kappa;
     vec2 d{1, 0};
     if (!st.bands.empty() && lambda1 > 0) {
       const double lambda0 = st.lambda;
@@ -253,7 +253,7 @@ class vector_tangential_law {
     contact_state<projected_bands<S>> view{};
     view.lambda = st.lambda;
     view.bands = {&st.bands, d};
-    return scalar_.segment_dissipation(view, lambda1, dot(dxi, d));
+    return detail::segment_dissipation(scalar_.parameters(), view, lambda1, dot(dxi, d));
   }
 
   // ---- the segment ------------------------------------------------------------------------
@@ -267,13 +267,13 @@ class vector_tangential_law {
 
   template <class S>
   vector_step_result advance(vector_contact_state<S>& st, double lambda1, vec2 xi1, vec2 dxi) const {
-    const Law& law = scalar_.law_;
-    const double f = scalar_.f_, kappa = scalar_.kappa_;
+    const Law& law = scalar_.parameters().law;
+    const double f = scalar_.parameters().f, kappa = scalar_.parameters().kappa;
     const double lambda0 = st.bands.empty() ? 0.0 : st.lambda;
     const double span_new = lambda1 > lambda0 ? force_drop(law, lambda1, lambda1 - lambda0) : 0.0;
     if (!std::isfinite(span_new) || !std::isfinite(dxi.x) || !std::isfinite(dxi.y))
       throw invalid_parameter(law.name(), "lambda", lambda1, "a load parameter with a finite force and slip");
-    const double work = scalar_.track_ ? std::max(0.0, dissipation(st, lambda1, dxi)) : 0.0;
+    const double work = scalar_.parameters().track ? std::max(0.0, dissipation(st, lambda1, dxi)) : 0.0;
     if (!std::isfinite(st.dissipation + work))
       throw model_error(fmt::format("{}: the dissipation of the step to lambda = {} overflows", law.name(), lambda1));
     st.dissipation += work;
@@ -375,8 +375,9 @@ class vector_tangential_law {
   }
   /// The scalar engine's span-weighted mean per component, kept in the disc |w| <= f.
   vec2 merged(vec2 w1, double s1, vec2 w2, double s2) const noexcept {
-    vec2 w{scalar_.merged_weight(w1.x, s1, w2.x, s2), scalar_.merged_weight(w1.y, s1, w2.y, s2)};
-    const double wn = norm(w), f = scalar_.f_;
+    const double f = scalar_.parameters().f;
+    vec2 w{detail::merged_weight(f, w1.x, s1, w2.x, s2), detail::merged_weight(f, w1.y, s1, w2.y, s2)};
+    const double wn = norm(w);
     if (wn > f) w *= f / wn;  // the mean of two weights in the disc is in it but for rounding
     return w;
   }
@@ -386,14 +387,8 @@ class vector_tangential_law {
   template <class S>
   void merge_cheapest(vector_contact_state<S>& st) const noexcept {
     auto& bands = st.bands;
-    std::size_t best = 0;
-    double best_bound = std::numeric_limits<double>::infinity();
-    for (std::size_t i = 0; i + 1 < bands.size(); ++i) {
-      const double bound = tangential_law<Law>::merge_bound(0.0, bands[i].force_span,
-                                                            norm(bands[i].weight - bands[i + 1].weight),
-                                                            bands[i + 1].force_span);
-      if (bound < best_bound) best_bound = bound, best = i;
-    }
+    const std::size_t best =
+        detail::cheapest_pair(bands, [&](std::size_t i) { return norm(bands[i].weight - bands[i + 1].weight); });
     vector_band& lo = bands[best];
     const vector_band& hi = bands[best + 1];
     lo.weight = merged(lo.weight, lo.force_span, hi.weight, hi.force_span);
@@ -405,8 +400,8 @@ class vector_tangential_law {
   /// the rigid sliding when the whole contact slides, else 0.
   template <class S>
   vec2 overwrite(vector_contact_state<S>& st, vec2 rest) const noexcept {
-    const Law& law = scalar_.law_;
-    const double f = scalar_.f_;
+    const Law& law = scalar_.parameters().law;
+    const double f = scalar_.parameters().f;
     auto& bands = st.bands;
     const front fr = locate(bands, bands.size(), st.lambda, st.top_width, st.top_span, 0.0, rest);
     if (fr.kind == front::nothing) return {};  // a slip below the smallest double: nothing moves

@@ -1,0 +1,143 @@
+// SPDX-License-Identifier: MIT
+// The exact frictional work of a straight segment, spring by spring, for any band stack (docs/history.md, "Dissipation").
+#pragma once
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <utility>
+
+#include <elfric/history/tangential_parameters.hpp>
+#include <elfric/laws/law_access.hpp>
+
+namespace elfric::detail {
+
+// ---- exact dissipation of a straight segment (docs/history.md, "Dissipation") ----------
+//
+// Spring h (density dF'(h)) sticks until its free motion reaches a bound ±fκ(ζ(t) − h),
+// then rides it; friction work f·k(h)(ζ(t) − h)·ρ dt with slip rate ρ = sΔξ − fκΔζ.
+// Within a band every quantity is linear in h, so the work is a quadratic in y = b − h
+// integrated against dF': moments M_m = ∫_{[a,b]} (b − h)^m dF'(h) in closed form.
+
+struct moments {
+  double m0, m1, m2;
+};
+template <NormalLaw Law>
+moments spring_moments(const tangential_parameters<Law>& p, double a, double b) noexcept {
+  const double ka = a > 0 ? p.law.stiffness(a) : 0.0;  // the atom of dF' at 0 is included
+  const double w = b - a;
+  if (w > 1e-2 * b) {  // closed form: Taylor remainders of F and ∫F, fine while the piece is thick
+    const double m1 = force_difference(p.law, b, a) - w * ka;
+    const double m2 = 2 * (force_integral(p.law, b) - force_integral(p.law, a) - w * p.law.force(a)) - w * w * ka;
+    // The remainders cancel where F'' is small (a flat punch: exactly 0 − 0 at any scale);
+    // 0 <= M_m <= w^m M_0 holds for any law (b − h <= w), and M_0 has no cancellation.
+    const double m0 = p.law.stiffness(b) - ka;
+    return {m0, std::clamp(m1, 0.0, w * m0), std::clamp(m2, 0.0, w * w * m0)};
+  }
+  // Thin piece: the remainders cancel to (w/b)² of their terms; integrate F''(h)(b − h)^m
+  // by 3-point Gauss–Legendre instead, F'' the law's closed form where it has one (else a
+  // central difference of the stiffness, relative error ~1e-11; law_access.hpp).
+  const double half = 0.5 * w, mid = a + half, node = half * std::sqrt(0.6);
+  moments m{p.law.stiffness(b) - ka, 0, 0};
+  for (const auto& [h, weight] : {std::pair{mid - node, 5.0 / 9}, std::pair{mid, 8.0 / 9}, std::pair{mid + node, 5.0 / 9}}) {
+    const double k2 = curvature(p.law, h);
+    const double y = b - h;
+    m.m1 += weight * half * k2 * y;
+    m.m2 += weight * half * k2 * y * y;
+  }
+  return m;
+}
+template <NormalLaw Law>
+double integrate_quadratic(const tangential_parameters<Law>& p, double a, double b, double q0, double q1,
+                           double q2) noexcept {
+  const moments m = spring_moments(p, a, b);
+  return q0 * m.m0 + q1 * m.m1 + q2 * m.m2;
+}
+
+/// Springs in [a, b] that stay in contact (t_out = 1); u_b = u_old(b). Sets more_below
+/// when the hitting region reaches a (the band below may hit too).
+template <NormalLaw Law>
+double staying_work(const tangential_parameters<Law>& p, double a, double b, double u_b, double w, double z0,
+                    double z1, double dz, double dxi,
+                    bool& more_below) noexcept {
+  more_below = false;
+  const double end_free = u_b + dxi;
+  const double bound_b = p.f * p.kappa * (z1 - b);
+  if (!(std::abs(end_free) > bound_b)) return 0;
+  const double s = end_free > 0 ? 1.0 : -1.0;
+  const double rho = s * dxi - p.f * p.kappa * dz;
+  if (!(rho > 0)) return 0;
+  const double gb = bound_b - s * end_free;         // < 0
+  const double slope = p.kappa * (p.f - s * w);        // dg/dy
+  double ymax = b - a;
+  if (slope > 0 && -gb / slope < ymax) ymax = -gb / slope;
+  else more_below = true;
+  const double thb = (p.f * p.kappa * (z0 - b) - s * u_b) / rho;
+  const double a1 = slope / rho;
+  const double a0 = 1 - thb;
+  const double c0 = z0 + z1 - 2 * b + thb * dz, c1 = 2 + a1 * dz;
+  const double q0 = 0.5 * a0 * c0, q1 = 0.5 * (a0 * c1 - a1 * c0), q2 = -0.5 * a1 * c1;
+  return std::max(0.0, p.f * rho * integrate_quadratic(p, b - ymax, b, q0, q1, q2));  // >= 0 but for rounding
+}
+
+template <NormalLaw Law>
+double leaving_piece(const tangential_parameters<Law>& p, double a, double b, double u_b, double w, double z0,
+                     double fall, double dxi,
+                     double v_sign) noexcept {
+  if (!(b > a) || v_sign == 0) return 0;
+  const double s = v_sign > 0 ? 1.0 : -1.0;
+  const double rho = s * dxi + p.f * p.kappa * fall;
+  if (!(rho > 0)) return 0;
+  const double thb = (p.f * p.kappa * (z0 - b) - s * u_b) / rho;
+  const double e0 = (z0 - b) / fall - thb;
+  const double e1 = 1 / fall - p.kappa * (p.f - s * w) / rho;
+  const double q0 = 0.5 * fall * e0 * e0, q1 = fall * e0 * e1, q2 = 0.5 * fall * e1 * e1;
+  return std::max(0.0, p.f * rho * integrate_quadratic(p, a, b, q0, q1, q2));  // >= 0 but for rounding
+}
+
+/// Springs in [a, b] that leave contact during the step (λ falls below them).
+template <NormalLaw Law>
+double leaving_work(const tangential_parameters<Law>& p, double a, double b, double u_b, double w, double z0,
+                    double dz, double dxi) noexcept {
+  const double fall = -dz;  // > 0
+  // free motion at the moment of leaving: V(y) = V_b + y·(κw + Δξ/|Δζ|), y = b − h
+  const double v_b = u_b + (z0 - b) * dxi / fall;
+  const double v_slope = p.kappa * w + dxi / fall;
+  const double v_a = v_b + v_slope * (b - a);
+  if ((v_b > 0 && v_a < 0) || (v_b < 0 && v_a > 0)) {
+    const double y_root = -v_b / v_slope;
+    const double h_root = b - y_root;
+    return leaving_piece(p, h_root, b, u_b, w, z0, fall, dxi, v_b) +
+           leaving_piece(p, a, h_root, u_b + p.kappa * w * y_root, w, z0, fall, dxi, v_a);
+  }
+  return leaving_piece(p, a, b, u_b, w, z0, fall, dxi, v_b != 0 ? v_b : v_a);
+}
+
+template <NormalLaw Law, class S>
+double segment_dissipation(const tangential_parameters<Law>& p, const contact_state<S>& st, double lambda1,
+                           double dxi) noexcept {
+  if (p.f == 0) return 0;
+  const double z0 = st.bands.empty() ? 0.0 : st.lambda;
+  const double z1 = std::max(lambda1, 0.0);
+  const double dz = z1 - z0;
+  const double fk = p.f * p.kappa;
+  double total = 0;
+  if (dz > 0 && std::abs(dxi) > fk * dz)  // springs touching during the step, slipping at once
+    total += p.f * (std::abs(dxi) - fk * dz) * std::max(0.0, spring_moments(p, z0, z1).m2) / (2 * dz);
+  double u_upper = 0, upper = z0;
+  for (std::size_t j = st.bands.size(); j-- > 0;) {
+    const band& b = st.bands[j];
+    if (z1 < upper) total += leaving_work(p, std::max(b.level, z1), upper, u_upper, b.weight, z0, dz, dxi);
+    if (b.level < z1) {
+      const double top = std::min(upper, z1);
+      const double u_top = u_upper + p.kappa * b.weight * (upper - top);
+      bool below_hits = false;
+      total += staying_work(p, b.level, top, u_top, b.weight, z0, z1, dz, dxi, below_hits);
+      if (!below_hits) break;
+    }
+    u_upper += p.kappa * b.weight * (upper - b.level);
+    upper = b.level;
+  }
+  return total;
+}
+
+}  // namespace elfric::detail
