@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// The elfric side of the LAMMPS pair style: one Hertz contact with exact memory, behind an interface free of elfric and LAMMPS headers.
+// The elfric side of the LAMMPS pair style: one Hertz contact with memory (2D: the scalar engine, exact; 3D: the two-component engine and its contact frame), behind an interface free of elfric and LAMMPS headers.
 //
 // The pair style's translation unit includes LAMMPS's headers, which bring LAMMPS's bundled fmt 7;
 // elfric's headers bring the system's fmt 9. The two never meet in one translation unit: this
@@ -59,10 +59,52 @@ struct contact_force {
 contact_force step_contact(const contact_material& m, double relative_radius, double* slot, double zeta,
                            double xi_increment) noexcept;
 
+// ---- 3D: two tangential components (history/vector_tangential_law.hpp, history/vector_frame.hpp) ----
+//
+// A 3D contact's slot holds fixed_vector_state<capacity> (rounded up to doubles) and the contact
+// frame of its last step, t1 and n (t2 = n × t1): the memory's vectors are components in (t1, t2).
+// Every vector below is in the host's global frame and seen from the contact's first body a
+// (n points from b to a); the host keeps one order per pair, so the state never changes hands.
+
+/// Doubles a 3D contact occupies: the vector state and the frame (6 doubles).
+std::size_t state_doubles_3d(int capacity);
+
+/// Writes a virgin 3D contact into `slot` (state_doubles_3d(capacity) doubles): no memory, and
+/// the frame of the unit normal n (t2 along ẑ projected on the tangent plane, or x̂ when n is
+/// within 25° of ±ẑ; t1 = t2 × n, so that for n ⟂ ẑ t1 = ẑ × n, the 2D contact's t). While the
+/// contact has no memory, each step with a slip takes t1 along it instead (objective, and a path
+/// of fixed direction then reaches the engine along t1).
+void reset_state_3d(const contact_material& m, double* slot, const double* normal);
+
+/// One step of a 3D contact. `normal`: the new unit normal n′ (from b to a); `slip`: the
+/// displacement of a's contact point relative to b's over the step (v_rel·dt, any part along n′
+/// is ignored); `spin`: the rotation vector of the pair over the step (the mean spin
+/// ½(ω_a + ω_b)·dt). The frame is turned by the rotation `spin`, then carried onto n′ by the
+/// minimal rotation (tilt_memory, which re-expresses the memory in the new basis); Δξ = the slip's
+/// components on the new (t1, t2); the engine steps to (ζ, ξ + Δξ).
+struct contact_motion {
+  const double* normal;
+  const double* slip;
+  const double* spin;
+};
+/// F_z, the tangential force on a (global: −(F_x t1 + F_y t2), F the engine's force resisting ξ),
+/// and the step's friction work. Throws std::invalid_argument (a non-finite step, a frame that is
+/// not orthonormal) or std::domain_error (the normal turned by about 180° in one step).
+struct contact_force_3d {
+  double normal;
+  double tangential[3];
+  double dissipation;
+};
+contact_force_3d step_contact_3d(const contact_material& m, double relative_radius, double* slot, double zeta,
+                                 const contact_motion& motion);
+
 /// What the compute reports for one contact.
 struct contact_report {
   double tangential_force, stick_level, bands, dissipation, error_bound;
 };
 contact_report report_contact(const contact_material& m, double relative_radius, const double* slot) noexcept;
+/// A 3D contact: |F|, bands, dissipation; the vector engine keeps neither a stick level nor a
+/// merge error bound, and both are reported as −1 (not available).
+contact_report report_contact_3d(const contact_material& m, const double* slot) noexcept;
 
 }  // namespace elfric::lammps

@@ -2,6 +2,7 @@
 // The elfric side of pair_style elfric (lammps/contact_model.hpp): materials, storage, steps against the engine driven directly.
 #include <catch2/catch.hpp>
 
+#include <array>
 #include <cmath>
 #include <cstring>
 #include <random>
@@ -9,6 +10,7 @@
 #include <vector>
 
 #include <elfric/history/tangential_law.hpp>
+#include <elfric/history/vector_bands.hpp>
 #include <elfric/laws/hertz.hpp>
 #include <elfric/models/restitution.hpp>
 
@@ -171,4 +173,154 @@ TEST_CASE("restitution damping") {
     } catch (const std::invalid_argument& e) {
       CHECK_THAT(e.what(), Catch::Contains("restitution e"));
     }
+}
+
+// ---- 3D: the two-component engine and its frame ----------------------------------------------
+
+namespace {
+using v3 = std::array<double, 3>;
+v3 cross(const v3& a, const v3& b) { return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]}; }
+double dot(const v3& a, const v3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+v3 scaled(double s, const v3& a) { return {s * a[0], s * a[1], s * a[2]}; }
+v3 sum(const v3& a, const v3& b) { return {a[0] + b[0], a[1] + b[1], a[2] + b[2]}; }
+/// x turned about the unit axis k by the angle (Rodrigues), computed afresh for each angle.
+v3 rotated(const v3& x, const v3& k, double angle) {
+  return sum(sum(scaled(std::cos(angle), x), scaled(std::sin(angle), cross(k, x))), scaled((1 - std::cos(angle)) * dot(k, x), k));
+}
+
+std::vector<double> slot_3d(const el::contact_material& m, const v3& n) {
+  std::vector<double> s(el::state_doubles_3d(m.capacity), -1.0);
+  el::reset_state_3d(m, s.data(), n.data());
+  return s;
+}
+el::contact_force_3d step_3d(const el::contact_material& m, std::vector<double>& s, double zeta, const v3& n,
+                             const v3& slip, const v3& spin) {
+  return el::step_contact_3d(m, R, s.data(), zeta, {n.data(), slip.data(), spin.data()});
+}
+/// A random 3D contact path in the body frame: the normal x, slips in the tangent plane (y, z)
+/// with a normal part the contact ignores, approach in (1e-7, 2e-6).
+struct segment_3d {
+  double zeta;
+  v3 slip;
+};
+std::vector<segment_3d> random_path_3d(unsigned seed, int n) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> zeta(1e-7, 2e-6), dxi(-3e-7, 3e-7);
+  std::vector<segment_3d> path;
+  for (int k = 0; k < n; ++k) path.push_back({zeta(rng), {dxi(rng), dxi(rng), dxi(rng)}});
+  return path;
+}
+}  // namespace
+
+TEST_CASE("3D state storage") {
+  // The vector state (48 N + 8 bytes of bands) in whole doubles, then the frame's t1 and n.
+  for (const int capacity : {4, 16, 64}) {
+    const std::size_t state = capacity == 4 ? sizeof(elfric::fixed_vector_state<4>)
+                              : capacity == 16 ? sizeof(elfric::fixed_vector_state<16>)
+                                               : sizeof(elfric::fixed_vector_state<64>);
+    CHECK(el::state_doubles_3d(capacity) == (state + sizeof(double) - 1) / sizeof(double) + 6);
+  }
+  CHECK(el::state_doubles_3d(16) * sizeof(double) == 888);
+}
+
+TEST_CASE("3D planar path equals the 2D contact") {
+  const auto m = steel();
+  SECTION("normal x, slip along y: bit for bit") {
+    const v3 n{1, 0, 0}, none{0, 0, 0};
+    auto s3 = slot_3d(m, n);
+    auto s2 = slot(m);
+    for (const auto& step : random_path(5, 400)) {
+      const auto a = el::step_contact(m, R, s2.data(), step.zeta, step.dxi);
+      const auto b = step_3d(m, s3, step.zeta, n, {0, step.dxi, 0}, none);
+      // 2D: force on i = F_n n - F_x t with t = z x n = y
+      REQUIRE(b.normal == a.normal);
+      REQUIRE(b.tangential[1] == -a.tangential);
+      REQUIRE(b.tangential[0] == 0);
+      REQUIRE(b.tangential[2] == 0);
+      REQUIRE(b.dissipation == a.dissipation);
+    }
+  }
+  SECTION("the pair turning in the xy plane and spinning about z: to round-off") {
+    // The 2D contact's t = z x n turns with n; the 3D frame follows by tilt and mean spin.
+    // 60 steps: no merges at capacity 64, so round-off cannot change which bands merge.
+    const auto m64 = steel(64);
+    std::mt19937_64 rng(3);
+    std::uniform_real_distribution<double> turn(-0.2, 0.2), spin(-0.5, 0.5);
+    double angle = 0.3;
+    const v3 z{0, 0, 1};
+    v3 n{std::cos(angle), std::sin(angle), 0};
+    auto s3 = slot_3d(m64, n);
+    auto s2 = slot(m64);
+    for (const auto& step : random_path(9, 60)) {
+      angle += turn(rng);
+      n = {std::cos(angle), std::sin(angle), 0};
+      const v3 t = cross(z, n);
+      const auto a = el::step_contact(m64, R, s2.data(), step.zeta, step.dxi);
+      const auto b = step_3d(m64, s3, step.zeta, n, sum(scaled(step.dxi, t), scaled(2e-7, n)), {0, 0, spin(rng)});
+      const double scale = F * a.normal;
+      for (int k = 0; k < 3; ++k) REQUIRE(std::abs(b.tangential[k] + a.tangential * t[k]) <= 1e-13 * scale);
+      REQUIRE(b.dissipation == Approx(a.dissipation).epsilon(1e-12).margin(1e-25));
+    }
+  }
+}
+
+TEST_CASE("3D rigid rotation of the pair") {
+  // The same body-frame path, once at rest and once with the whole pair turning about a fixed
+  // axis at a constant rate (0.3 rad and 1e-4 rad per step): the forces turn with the pair, the
+  // friction work is the same. 60 steps at capacity 64: no merges.
+  const auto m = steel(64);
+  const v3 n0{1, 0, 0}, none{0, 0, 0};
+  const v3 axis{0.48, 0.6, 0.64};  // unit, not along n
+  const auto path = random_path_3d(21, 60);
+  for (const double rate : {0.3, 1e-4}) {
+    auto rest = slot_3d(m, n0);
+    auto moving = slot_3d(m, n0);
+    double work_rest = 0, work_moving = 0;
+    for (std::size_t k = 0; k < path.size(); ++k) {
+      const double angle = rate * static_cast<double>(k + 1);
+      const auto a = step_3d(m, rest, path[k].zeta, n0, path[k].slip, none);
+      const auto b = step_3d(m, moving, path[k].zeta, rotated(n0, axis, angle), rotated(path[k].slip, axis, angle),
+                             scaled(rate, axis));
+      work_rest += a.dissipation, work_moving += b.dissipation;
+      const v3 expected = rotated({a.tangential[0], a.tangential[1], a.tangential[2]}, axis, angle);
+      REQUIRE(b.normal == a.normal);
+      for (int i = 0; i < 3; ++i) REQUIRE(std::abs(b.tangential[i] - expected[i]) <= 1e-12 * F * a.normal);
+    }
+    CHECK(work_rest > 0);
+    CHECK(work_moving == Approx(work_rest).epsilon(1e-12));
+  }
+}
+
+TEST_CASE("3D copied bytes, zero step, report") {
+  const auto m = steel();
+  const v3 n{0, 0.6, 0.8}, none{0, 0, 0};
+  auto whole = slot_3d(m, n);
+  const auto path = random_path_3d(13, 200);
+  std::vector<double> moved;
+  for (std::size_t k = 0; k < path.size(); ++k) {
+    if (k == 100) moved = whole;  // what the history fix's exchange and restart do: the bytes
+    const auto a = step_3d(m, whole, path[k].zeta, n, path[k].slip, {1e-3, 0, 0});
+    if (k >= 100) {
+      const auto b = step_3d(m, moved, path[k].zeta, n, path[k].slip, {1e-3, 0, 0});
+      REQUIRE(std::memcmp(&a, &b, sizeof a) == 0);
+    }
+  }
+  const auto before = el::report_contact_3d(m, whole.data());
+  // A zero step (a setup force call) does no work and keeps the force.
+  const auto same = step_3d(m, whole, path.back().zeta, n, none, none);
+  CHECK(same.dissipation == 0);
+  CHECK(std::hypot(same.tangential[0], same.tangential[1], same.tangential[2]) ==
+        Approx(before.tangential_force).epsilon(1e-14));
+  CHECK(before.bands >= 1);
+  CHECK(before.bands <= 16);
+  CHECK(before.stick_level == -1);
+  CHECK(before.error_bound == -1);
+  // Far beyond the stick limit: gross slip, |F_t| = f F_z, along the slip (against it on a).
+  const auto slide = step_3d(m, whole, 1e-6, n, {0, 8 * F * m.kappa * 1e-6, -6 * F * m.kappa * 1e-6}, none);
+  CHECK(std::hypot(slide.tangential[0], slide.tangential[1], slide.tangential[2]) == Approx(F * slide.normal).epsilon(1e-12));
+  CHECK(slide.tangential[1] / slide.tangential[2] == Approx(-8.0 / 6.0).epsilon(1e-12));
+  CHECK(slide.tangential[1] < 0);
+  // A frame that is not orthonormal is refused with a message, not a silent step.
+  whole[whole.size() - 1] = 2;
+  CHECK_THROWS_AS(step_3d(m, whole, 1e-6, n, none, none), std::invalid_argument);
 }
