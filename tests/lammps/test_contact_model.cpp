@@ -260,6 +260,7 @@ TEST_CASE("3D planar path equals the 2D contact") {
       const double scale = F * a.normal;
       for (int k = 0; k < 3; ++k) REQUIRE(std::abs(b.tangential[k] + a.tangential * t[k]) <= 1e-13 * scale);
       REQUIRE(b.dissipation == Approx(a.dissipation).epsilon(1e-12).margin(1e-25));
+      REQUIRE(el::report_contact_3d(m64, s3.data()).bands < 64);  // never full: nothing merged
     }
   }
 }
@@ -285,6 +286,7 @@ TEST_CASE("3D rigid rotation of the pair") {
       const v3 expected = rotated({a.tangential[0], a.tangential[1], a.tangential[2]}, axis, angle);
       REQUIRE(b.normal == a.normal);
       for (int i = 0; i < 3; ++i) REQUIRE(std::abs(b.tangential[i] - expected[i]) <= 1e-12 * F * a.normal);
+      REQUIRE(el::report_contact_3d(m, moving.data()).bands < 64);  // never full: nothing merged
     }
     CHECK(work_rest > 0);
     CHECK(work_moving == Approx(work_rest).epsilon(1e-12));
