@@ -13,6 +13,14 @@
 // exactly the work the engine dissipates (the reduced model's contact point, as elfric's scenes).
 // ξ is a scalar along t: when the pair turns, t turns with it and nothing needs projecting; under
 // i <-> j, n, t and v_t change sign together, so ξ and the whole state are the same for both atoms.
+//
+// 3D (spheres): the same normal part; the two-component memory and its frame (contact_model's
+// step_contact_3d) are kept from the pair's first body a, the atom of the lower ID, whichever
+// atom's neighbor list holds the pair: with s = ±1 (+1 when i is a), n_a = s n, the contact
+// points' relative displacement s·dt·[v_i − v_j − (r_i ω_i + r_j ω_j) × n], the pair's rotation
+// ½(ω_i + ω_j)·dt. The state is then one object for both atoms (transfer_history copies it), and
+// the arithmetic is the same, bit for bit, from either side. Force on i: F_n n + s F_t,a; torque
+// −r_i n × F_t,i on i and −r_j n × F_t,i on j.
 #include "pair_elfric.h"
 
 #include <cmath>
@@ -163,10 +171,10 @@ void PairElfric::coeff(int narg, char** arg) {
 }
 
 void PairElfric::init_style() {
-  if (domain->dimension != 2)
-    error->all(FLERR,
-               "pair_style elfric: dimension 3 needs elfric's two-component (vector) tangential memory, "
-               "which is not available yet; only 'dimension 2' runs are supported");
+  three_d_ = domain->dimension == 3;
+  if (three_d_ && !atom->tag_enable)
+    error->all(FLERR, "pair_style elfric: dimension 3 needs atom IDs (each contact's memory is kept from the atom of "
+               "the lower ID): 'atom_modify id no' is not supported");
   if (!atom->radius_flag || !atom->rmass_flag || !atom->omega_flag || !atom->torque_flag)
     error->all(FLERR, "pair_style elfric requires atom_style sphere (radius, rmass, omega, torque)");
   if (comm->ghost_velocity == 0)
@@ -177,7 +185,7 @@ void PairElfric::init_style() {
         error->all(FLERR, "pair_style elfric: settings changed after pair_coeff {} {}: repeat the pair_coeff", i, j);
 
   check_planes();
-  state_size_ = static_cast<int>(el::state_doubles(capacity_));
+  state_size_ = static_cast<int>(three_d_ ? el::state_doubles_3d(capacity_) : el::state_doubles(capacity_));
   scratch_.assign(static_cast<std::size_t>(state_size_), 0.0);
   const int request = neighbor->request(this, instance_me);
   neighbor->requests[request]->size = 1;
@@ -241,14 +249,8 @@ PairElfric::contact_bodies PairElfric::bodies_of(int i, int j, const el::contact
 void PairElfric::compute(int eflag, int vflag) {
   ev_init(eflag, vflag);
   double** x = atom->x;
-  double** v = atom->v;
-  double** f = atom->f;
-  double** omega = atom->omega;
-  double** torque = atom->torque;
   const double* radius = atom->radius;
   const int* type = atom->type;
-  const int nlocal = atom->nlocal;
-  const bool newton = force->newton_pair;
   const bool advance = !update->setupflag;  // setup recomputes forces without moving the contact
 
   for (int ii = 0; ii < list->inum; ii++) {
@@ -258,42 +260,104 @@ void PairElfric::compute(int eflag, int vflag) {
     double* states = history_->firstvalue[i];
     for (int jj = 0; jj < list->numneigh[i]; jj++) {
       const int j = jlist[jj] & NEIGHMASK;
-      const double delx = x[i][0] - x[j][0], dely = x[i][1] - x[j][1];
-      const double rsq = delx * delx + dely * dely, radsum = radius[i] + radius[j];
+      const double del[3] = {x[i][0] - x[j][0], x[i][1] - x[j][1], three_d_ ? x[i][2] - x[j][2] : 0.0};
+      const double rsq = three_d_ ? del[0] * del[0] + del[1] * del[1] + del[2] * del[2] : del[0] * del[0] + del[1] * del[1];
+      const double radsum = radius[i] + radius[j];
       double* state = &states[state_size_ * jj];
       if (!(rsq < radsum * radsum)) {
         touch[jj] = 0;  // apart: the memory is gone (the engine would clear it too)
         continue;
       }
       const el::contact_material& m = material(type[i], type[j]);
-      if (!touch[jj]) el::reset_state(m, state);
+      const contact_pair pair{i, j, std::sqrt(rsq), del, !touch[jj]};
       touch[jj] = 1;
-      const double r = std::sqrt(rsq), nx = delx / r, ny = dely / r, tx = -ny, ty = nx;
-      const double vt = (v[i][0] - v[j][0]) * tx + (v[i][1] - v[j][1]) * ty -
-                        (radius[i] * omega[i][2] + radius[j] * omega[j][2]);
-      double* target = state;
-      if (!advance) target = static_cast<double*>(std::memcpy(scratch_.data(), state, sizeof(double) * scratch_.size()));
-      const contact_bodies bodies = bodies_of(i, j, m);
-      const auto force_on = el::step_contact(m, bodies.relative_radius, target, radsum - r, advance ? vt * dt_ : 0.0);
-      // Tsuji's damping with the approach rate at the half-step velocities (those LAMMPS's
-      // granular styles use too).
-      const double approach = -((v[i][0] - v[j][0]) * nx + (v[i][1] - v[j][1]) * ny);
-      const double fn = el::normal_force(m, bodies.relative_radius, radsum - r, force_on.normal, bodies.normal_mass, approach);
-      const double fx = fn * nx - force_on.tangential * tx;
-      const double fy = fn * ny - force_on.tangential * ty;
-      f[i][0] += fx;
-      f[i][1] += fy;
-      torque[i][2] += radius[i] * force_on.tangential;
-      // A local-ghost pair without newton is computed on both ranks: half the work on each.
-      pvector[0] += (newton || j < nlocal) ? force_on.dissipation : 0.5 * force_on.dissipation;
-      if (newton || j < nlocal) {
-        f[j][0] -= fx;
-        f[j][1] -= fy;
-        torque[j][2] += radius[j] * force_on.tangential;
-      }
-      if (evflag) ev_tally_xyz(i, j, nlocal, newton, 0.0, 0.0, fx, fy, 0.0, delx, dely, 0.0);
+      if (three_d_) contact_3d(pair, m, state, advance);
+      else contact_2d(pair, m, state, advance);
     }
   }
+}
+
+// F on i (and −F on j), the torques, the friction work and the virial of one contact.
+void PairElfric::apply(const contact_pair& p, const double* f_i, const double* torque_i, const double* torque_j,
+                       double dissipation) {
+  const int nlocal = atom->nlocal;
+  const bool newton = force->newton_pair;
+  double** f = atom->f;
+  double** torque = atom->torque;
+  const int axes = three_d_ ? 3 : 2, spin_axis = three_d_ ? 0 : 2;  // 2D: forces in xy, torques about z
+  for (int k = 0; k < axes; k++) f[p.i][k] += f_i[k];
+  for (int k = spin_axis; k < 3; k++) torque[p.i][k] += torque_i[k];
+  // A local-ghost pair without newton is computed on both ranks: half the work on each.
+  pvector[0] += (newton || p.j < nlocal) ? dissipation : 0.5 * dissipation;
+  if (newton || p.j < nlocal) {
+    for (int k = 0; k < axes; k++) f[p.j][k] -= f_i[k];
+    for (int k = spin_axis; k < 3; k++) torque[p.j][k] += torque_j[k];
+  }
+  if (evflag) ev_tally_xyz(p.i, p.j, nlocal, newton, 0.0, 0.0, f_i[0], f_i[1], f_i[2], p.del[0], p.del[1], p.del[2]);
+}
+
+// The state a contact steps: its own, or a scratch copy in setup force calls.
+double* PairElfric::working(double* state, bool advance) {
+  if (advance) return state;
+  return static_cast<double*>(std::memcpy(scratch_.data(), state, sizeof(double) * scratch_.size()));
+}
+
+void PairElfric::contact_2d(const contact_pair& p, const el::contact_material& m, double* state, bool advance) {
+  double** v = atom->v;
+  double** omega = atom->omega;
+  const double* radius = atom->radius;
+  const int i = p.i, j = p.j;
+  if (p.fresh) el::reset_state(m, state);
+  double* target = working(state, advance);
+  const double r = p.r, nx = p.del[0] / r, ny = p.del[1] / r, tx = -ny, ty = nx;
+  const double vt = (v[i][0] - v[j][0]) * tx + (v[i][1] - v[j][1]) * ty -
+                    (radius[i] * omega[i][2] + radius[j] * omega[j][2]);
+  const contact_bodies bodies = bodies_of(i, j, m);
+  const double radsum = radius[i] + radius[j];
+  const auto force_on = el::step_contact(m, bodies.relative_radius, target, radsum - r, advance ? vt * dt_ : 0.0);
+  // Tsuji's damping with the approach rate at the half-step velocities (those LAMMPS's
+  // granular styles use too).
+  const double approach = -((v[i][0] - v[j][0]) * nx + (v[i][1] - v[j][1]) * ny);
+  const double fn = el::normal_force(m, bodies.relative_radius, radsum - r, force_on.normal, bodies.normal_mass, approach);
+  const double f_i[3] = {fn * nx - force_on.tangential * tx, fn * ny - force_on.tangential * ty, 0.0};
+  const double torque_i[3] = {0.0, 0.0, radius[i] * force_on.tangential};
+  const double torque_j[3] = {0.0, 0.0, radius[j] * force_on.tangential};
+  apply(p, f_i, torque_i, torque_j, force_on.dissipation);
+}
+
+void PairElfric::contact_3d(const contact_pair& p, const el::contact_material& m, double* state, bool advance) {
+  double** v = atom->v;
+  double** omega = atom->omega;
+  const double* radius = atom->radius;
+  const int i = p.i, j = p.j;
+  const double s = atom->tag[i] < atom->tag[j] ? 1.0 : -1.0;  // +1: i is the pair's first body a
+  const double n[3] = {p.del[0] / p.r, p.del[1] / p.r, p.del[2] / p.r};
+  const double normal[3] = {s * n[0], s * n[1], s * n[2]};
+  if (p.fresh) el::reset_state_3d(m, state, normal);
+  double* target = working(state, advance);
+  double lever[3], dv[3];  // r_i ω_i + r_j ω_j; v_i − v_j
+  for (int k = 0; k < 3; k++) lever[k] = radius[i] * omega[i][k] + radius[j] * omega[j][k], dv[k] = v[i][k] - v[j][k];
+  const double rolled[3] = {lever[1] * n[2] - lever[2] * n[1], lever[2] * n[0] - lever[0] * n[2],
+                            lever[0] * n[1] - lever[1] * n[0]};
+  const double step = advance ? dt_ : 0.0;
+  double slip[3], spin[3];
+  for (int k = 0; k < 3; k++) slip[k] = s * (dv[k] - rolled[k]) * step, spin[k] = 0.5 * (omega[i][k] + omega[j][k]) * step;
+  const contact_bodies bodies = bodies_of(i, j, m);
+  const double zeta = radius[i] + radius[j] - p.r;
+  el::contact_force_3d out{};
+  try {
+    out = el::step_contact_3d(m, bodies.relative_radius, target, zeta, {normal, slip, spin});
+  } catch (const std::exception& e) {
+    error->one(FLERR, "pair_style elfric: contact of atoms {} and {}: {}", atom->tag[i], atom->tag[j], e.what());
+  }
+  const double approach = -(dv[0] * n[0] + dv[1] * n[1] + dv[2] * n[2]);
+  const double fn = el::normal_force(m, bodies.relative_radius, zeta, out.normal, bodies.normal_mass, approach);
+  const double ft[3] = {s * out.tangential[0], s * out.tangential[1], s * out.tangential[2]};  // on i
+  const double f_i[3] = {fn * n[0] + ft[0], fn * n[1] + ft[1], fn * n[2] + ft[2]};
+  const double nxf[3] = {n[1] * ft[2] - n[2] * ft[1], n[2] * ft[0] - n[0] * ft[2], n[0] * ft[1] - n[1] * ft[0]};
+  const double torque_i[3] = {-radius[i] * nxf[0], -radius[i] * nxf[1], -radius[i] * nxf[2]};
+  const double torque_j[3] = {-radius[j] * nxf[0], -radius[j] * nxf[1], -radius[j] * nxf[2]};
+  apply(p, f_i, torque_i, torque_j, out.dissipation);
 }
 
 // The state of contact (i, j): stored with whichever atom's list holds the pair.
@@ -316,7 +380,7 @@ double PairElfric::single(int i, int j, int itype, int jtype, double rsq, double
   const double* state = rsq < radsum * radsum ? history_of(i, j) : nullptr;
   if (!state) return 0;
   const el::contact_material& m = material(itype, jtype);
-  const auto rep = el::report_contact(m, bodies_of(i, j, m).relative_radius, state);
+  const auto rep = three_d_ ? el::report_contact_3d(m, state) : el::report_contact(m, bodies_of(i, j, m).relative_radius, state);
   svector[FX] = rep.tangential_force;
   svector[STICK_LEVEL] = rep.stick_level;
   svector[BANDS] = rep.bands;

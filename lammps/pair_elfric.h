@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// pair_style elfric: granular contact of equal discs (or a disc and a frozen rigid plane atom), Hertz normal force (optionally Tsuji-damped for a restitution e) and elfric's exact tangential memory (2D).
+// pair_style elfric: granular contact of equal discs or spheres (or one and a frozen rigid plane atom), Hertz normal force (optionally Tsuji-damped for a restitution e) and elfric's tangential memory (2D: exact, scalar; 3D: the two-component engine in a frame that turns with the pair).
 #pragma once
 #include <vector>
 
@@ -28,7 +28,8 @@ class PairElfric : public Pair {
   void write_restart_settings(FILE* fp) override;
   void read_restart_settings(FILE* fp) override;
   void reset_dt() override;
-  // A contact's state is symmetric under i <-> j in 2D (below): the partner keeps the same bytes.
+  // A contact's state is the same object from both atoms (2D: symmetric under i <-> j; 3D: kept
+  // from the atom of the lower ID): the partner keeps the same bytes.
   void transfer_history(double* source, double* target) override;
   double atom2cut(int i) override;
   double radii2cut(double r1, double r2) override;
@@ -46,10 +47,22 @@ class PairElfric : public Pair {
   };
   contact_bodies bodies_of(int i, int j, const elfric::lammps::contact_material& m) const;
   void check_planes();
+  struct contact_pair {
+    int i, j;
+    double r;
+    const double* del;  // x_i − x_j
+    bool fresh;         // not touching at the last step: a virgin state
+  };
+  void contact_2d(const contact_pair& p, const elfric::lammps::contact_material& m, double* state, bool advance);
+  void contact_3d(const contact_pair& p, const elfric::lammps::contact_material& m, double* state, bool advance);
+  double* working(double* state, bool advance);
+  void apply(const contact_pair& p, const double* f_i, const double* torque_i, const double* torque_j,
+             double dissipation);
   void allocate();
   const double* history_of(int i, int j) const;
 
   int capacity_ = 16;
+  bool three_d_ = false;  // dimension 3: the two-component engine
   int state_size_ = 0;  // doubles per contact in the history fix
   double dt_ = 0;
   std::vector<elfric::lammps::contact_material> materials_;  // (ntypes+1)², by type pair

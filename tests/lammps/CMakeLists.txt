@@ -1,7 +1,7 @@
 # SPDX-License-Identifier: MIT
-# elfric-lammps (issue 14): the oblique impact against elfric's scene, Chung & Ooi's two-sphere tests
-# against `elfric chung-ooi` (issue 16), 2 MPI ranks against 1
-# (with its negative control), write_restart/read_restart, the refusals: Release build only
+# elfric-lammps (issue 14): the oblique impact against elfric's scene (2D, and 3D with the plane of
+# impact turned), Chung & Ooi's two-sphere tests against `elfric chung-ooi` (issue 16), 2 MPI ranks
+# against 1 (with its negative control) and write_restart/read_restart in 2D and 3D, the refusals: Release build only
 # (elfric-lammps is not built with sanitizers). The elfric side (contact_model) in every build.
 add_executable(elfric_lammps_contact_tests test_contact_model.cpp)
 target_link_libraries(elfric_lammps_contact_tests PRIVATE elfric_lammps_contact elfric::elfric Catch2::Catch2WithMain)
@@ -13,10 +13,16 @@ endif()
 find_package(Python3 COMPONENTS Interpreter)
 find_program(ELFRIC_MPIRUN NAMES mpirun)
 set(impact_input ${PROJECT_SOURCE_DIR}/lammps/examples/impact.in)
+set(impact_3d_input ${PROJECT_SOURCE_DIR}/lammps/examples/impact_3d.in)
+# impact_3d.in's plane of impact turned in 3D (as impact_check.py's TURNED)
+set(turned ax=0.3333333333333333 ay=0.6666666666666666 az=0.6666666666666666 dx=0.6666666666666666
+    dy=0.3333333333333333 dz=-0.6666666666666666)
 set(check ${CMAKE_CURRENT_SOURCE_DIR}/impact_check.py)
 if(Python3_FOUND AND TARGET elfric_cli)
   add_test(NAME lammps.impact_scene
            COMMAND ${Python3_EXECUTABLE} ${check} scene $<TARGET_FILE:elfric_cli> $<TARGET_FILE:elfric_lammps> ${impact_input})
+  add_test(NAME lammps.impact_scene_3d
+           COMMAND ${Python3_EXECUTABLE} ${check} scene3d $<TARGET_FILE:elfric_cli> $<TARGET_FILE:elfric_lammps> ${impact_3d_input})
 endif()
 if(Python3_FOUND AND TARGET elfric_cli)
   # Chung & Ooi (2011) tests 1 to 8 (spheres and rigid planes, Tsuji damping, spin) against `elfric chung-ooi`
@@ -26,10 +32,14 @@ if(Python3_FOUND AND TARGET elfric_cli)
 endif()
 if(Python3_FOUND)
   add_test(NAME lammps.restart COMMAND ${Python3_EXECUTABLE} ${check} restart $<TARGET_FILE:elfric_lammps> ${impact_input})
+  add_test(NAME lammps.restart_3d
+           COMMAND ${Python3_EXECUTABLE} ${check} restart $<TARGET_FILE:elfric_lammps> ${impact_3d_input} ${turned})
 endif()
 if(Python3_FOUND AND ELFRIC_MPIRUN)
   add_test(NAME lammps.mpi_two_ranks
            COMMAND ${Python3_EXECUTABLE} ${check} mpi $<TARGET_FILE:elfric_lammps> ${impact_input} ${ELFRIC_MPIRUN})
+  add_test(NAME lammps.mpi_two_ranks_3d
+           COMMAND ${Python3_EXECUTABLE} ${check} mpi $<TARGET_FILE:elfric_lammps> ${impact_3d_input} ${ELFRIC_MPIRUN} ${turned})
 endif()
 add_test(NAME lammps.refusals
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/refuses.sh $<TARGET_FILE:elfric_lammps>)

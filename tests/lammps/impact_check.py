@@ -3,18 +3,26 @@
 """elfric-lammps against elfric's own oblique-impact scene, psi_in = 0.25 ... 8.
 
 Usage: impact_check.py scene ELFRIC ELFRIC_LAMMPS INPUT [--table]
-       impact_check.py mpi ELFRIC_LAMMPS INPUT MPIRUN
-       impact_check.py restart ELFRIC_LAMMPS INPUT
+       impact_check.py scene3d ELFRIC ELFRIC_LAMMPS INPUT_3D
+       impact_check.py mpi ELFRIC_LAMMPS INPUT MPIRUN [NAME=VALUE ...]
+       impact_check.py restart ELFRIC_LAMMPS INPUT [NAME=VALUE ...]
 scene: runs `elfric impact --bodies equal` (two equal steel spheres, Hertz, f = 0.3, capacity 16) and
 lammps/examples/impact.in with the same law, f, kappa, masses and time step, and fails unless
 psi_out agrees to 1e-6 at every incidence. --table also runs LAMMPS's own `tangential mindlin`
 and `mindlin_rescale/force` on the same input and prints the Markdown table of docs/lammps.md.
+scene3d: lammps/examples/impact_3d.in (dimension 3, the two-component memory) in the xz plane
+against the same scene to 1e-6; then, with 100 steps per contact and capacity 64 (no merges: the
+memory is exact), the xz plane and a plane of impact turned in 3D (a = (1, 2, 2)/3,
+d = (2, 1, -2)/3) each against the scene with exact memory, and against each other (objectivity),
+to 1e-6; and prints, without a tolerance, how far the turned plane moves psi_out at capacity 16
+(where round-off decides which bands merge).
 mpi: the pairs drift across the ranks' boundary in mid-contact (drift 2); with newton_pair on and
 off, 2 ranks must give the
 1-rank result to round-off (1e-12 in psi_out), and 2 ranks without the exchange of the memory
 between ranks (exchange no) must not (the negative control: > 1e-6).
-restart: the run stopped at step 1500 with write_restart and continued by impact_resume.in must
+restart: the run stopped at step 1500 with write_restart and continued by INPUT's *_resume.in must
 give the uninterrupted run's result to round-off (1e-12).
+NAME=VALUE: further -var NAME VALUE for every run (impact_3d.in's plane of impact).
 """
 import csv
 import io
@@ -29,15 +37,19 @@ KAPPA = (2 - NU) / (2 * (1 - NU))
 TOLERANCE = 1e-6
 
 
-def elfric_scene(elfric, psi, trace=False):
+def elfric_scene(elfric, psi, trace=False, capacity=16, steps=2000):
     """elfric's own scene: its rows for the incidences psi (or the trace of the first)."""
     args = [elfric, "impact", "--law", "hertz", "--param", f"R={R / 2!r}", "--body", f"E={E!r},nu={NU!r}",
             "--mass", repr(M), "--bodies", "equal", "--friction", repr(F), "--vn", repr(VN),
-            "--capacity", "16", "--psi", ",".join(map(repr, psi))]
+            "--capacity", str(capacity), "--steps", str(steps), "--psi", ",".join(map(repr, psi))]
     if trace:
         args.append("--trace")
     out = subprocess.run(args, check=True, capture_output=True, text=True).stdout
     return list(csv.DictReader(io.StringIO(out)))
+
+
+def scene_psi_out(elfric, psi_in, **options):
+    return {psi: float(r["psi_out"]) for psi, r in zip(psi_in, elfric_scene(elfric, psi_in, **options))}
 
 
 def lammps_psi_out(lammps, script, dt, model, workdir, launcher=(), extra=()):
@@ -50,13 +62,19 @@ def lammps_psi_out(lammps, script, dt, model, workdir, launcher=(), extra=()):
 
 
 def read_psi_out(out):
+    """{psi_in: psi_out}: the contact point's velocity after the impact over f kappa v_n."""
     result = {}
+    three_d = False
     for line in open(out):
         if line.startswith("#"):
+            three_d = "(v1-v2).d" in line  # impact_3d_report.in
             continue
-        psi, dvy, spin_i, spin_j, _ = map(float, line.split())
-        # The contact point's velocity along t = -y: centres, minus the spin of both rims.
-        result[psi] = (-dvy - R * (spin_i + spin_j)) / (F * KAPPA * VN)
+        psi, dv, spin_i, spin_j, _ = map(float, line.split())
+        if three_d:  # along d: the centres, plus the spin of both rims about g = a x d
+            slide = dv + R * (spin_i + spin_j)
+        else:  # along t = -y: the centres, minus the spin of both rims about z
+            slide = -dv - R * (spin_i + spin_j)
+        result[psi] = slide / (F * KAPPA * VN)
     return result
 
 
@@ -69,11 +87,45 @@ def largest_difference(a, b):
 DT = 3.0088641583194275e-07
 
 
-def check_mpi(lammps, script, mpirun):
+# impact_3d.in's plane of impact turned in 3D: a proper rotation of (a, d) = (x, -z).
+TURNED = ["-var", "ax", repr(1 / 3), "-var", "ay", repr(2 / 3), "-var", "az", repr(2 / 3),
+          "-var", "dx", repr(2 / 3), "-var", "dy", repr(1 / 3), "-var", "dz", repr(-2 / 3)]
+
+
+def check_scene_3d(elfric, lammps, script):
+    ok = True
+    with tempfile.TemporaryDirectory() as workdir:
+        xz = lammps_psi_out(lammps, script, DT, "elfric", workdir)
+        psi_in = sorted(xz)
+        d = largest_difference(xz, scene_psi_out(elfric, psi_in))
+        print(f"3D, xz plane, capacity 16: largest |psi_out - psi_out(elfric impact)| = {d:.3e} (<= {TOLERANCE:g})")
+        ok = ok and d <= TOLERANCE
+        # 100 steps per contact: the memory stays within 64 bands (elfric impact --steps 100 gives the
+        # same psi_out at --capacity 64 as with exact memory, --capacity 0), so nothing merges.
+        dt = float(elfric_scene(elfric, [1.0], trace=True, steps=100)[0]["t"])
+        exact = scene_psi_out(elfric, psi_in, capacity=0, steps=100)
+        coarse = ["-var", "capacity", "64"]
+        plain = lammps_psi_out(lammps, script, dt, "elfric", workdir, extra=coarse)
+        turned = lammps_psi_out(lammps, script, dt, "elfric", workdir, extra=coarse + TURNED)
+        for name, got in (("xz plane", plain), ("turned plane", turned)):
+            d = largest_difference(got, exact)
+            print(f"3D, {name}, 100 steps, capacity 64 (exact): largest |psi_out - psi_out(exact scene)| = {d:.3e} "
+                  f"(<= {TOLERANCE:g})")
+            ok = ok and d <= TOLERANCE
+        d = largest_difference(plain, turned)
+        print(f"objectivity, 100 steps, capacity 64: largest |psi_out(turned) - psi_out(xz)| = {d:.3e} (<= {TOLERANCE:g})")
+        ok = ok and d <= TOLERANCE
+        d = largest_difference(xz, lammps_psi_out(lammps, script, DT, "elfric", workdir, extra=TURNED))
+        print(f"for information, 2000 steps, capacity 16: largest |psi_out(turned) - psi_out(xz)| = {d:.3e} "
+              "(round-off deciding which bands merge; no tolerance)")
+    return 0 if ok else 1
+
+
+def check_mpi(lammps, script, mpirun, extra=()):
     launch = [mpirun, "-np", "2", "--oversubscribe"] + (["--allow-run-as-root"] if os.geteuid() == 0 else [])
     ok = True
     for newton in ("on", "off"):
-        drift = ["-var", "drift", "2", "-var", "newton", newton]
+        drift = ["-var", "drift", "2", "-var", "newton", newton, *extra]
         with tempfile.TemporaryDirectory() as workdir:
             one = lammps_psi_out(lammps, script, DT, "elfric", workdir, extra=drift)
             two = lammps_psi_out(lammps, script, DT, "elfric", workdir, launch, drift)
@@ -86,15 +138,15 @@ def check_mpi(lammps, script, mpirun):
     return 0 if ok else 1
 
 
-def check_restart(lammps, script):
-    resume = os.path.join(os.path.dirname(script), "impact_resume.in")
+def check_restart(lammps, script, extra=()):
+    resume = os.path.splitext(script)[0] + "_resume.in"
     with tempfile.TemporaryDirectory() as workdir:
-        whole = lammps_psi_out(lammps, script, DT, "elfric", workdir)
+        whole = lammps_psi_out(lammps, script, DT, "elfric", workdir, extra=extra)
         out = os.path.join(workdir, "impact.out")
         subprocess.run([lammps, "-in", script, "-log", "none", "-screen", "none", "-var", "dt", repr(DT),
-                        "-var", "vn", repr(VN), "-var", "stop", "1500", "-var", "out", out],
+                        "-var", "vn", repr(VN), "-var", "stop", "1500", "-var", "out", out, *extra],
                        check=True, cwd=os.path.dirname(script))
-        subprocess.run([lammps, "-in", resume, "-log", "none", "-screen", "none", "-var", "out", out],
+        subprocess.run([lammps, "-in", resume, "-log", "none", "-screen", "none", "-var", "out", out, *extra],
                        check=True, cwd=os.path.dirname(script))
         resumed = read_psi_out(out)
     d = largest_difference(whole, resumed)
@@ -102,12 +154,19 @@ def check_restart(lammps, script):
     return 0 if d <= 1e-12 else 1
 
 
+def variables(pairs):
+    """NAME=VALUE ... as -var NAME VALUE ..."""
+    return [word for pair in pairs for word in ("-var", *pair.split("=", 1))]
+
+
 def main():
     mode = sys.argv[1]
     if mode == "mpi":
-        return check_mpi(os.path.abspath(sys.argv[2]), os.path.abspath(sys.argv[3]), sys.argv[4])
+        return check_mpi(os.path.abspath(sys.argv[2]), os.path.abspath(sys.argv[3]), sys.argv[4], variables(sys.argv[5:]))
     if mode == "restart":
-        return check_restart(os.path.abspath(sys.argv[2]), os.path.abspath(sys.argv[3]))
+        return check_restart(os.path.abspath(sys.argv[2]), os.path.abspath(sys.argv[3]), variables(sys.argv[4:]))
+    if mode == "scene3d":
+        return check_scene_3d(*(os.path.abspath(p) for p in sys.argv[2:5]))
     elfric, lammps, script = (os.path.abspath(p) for p in sys.argv[2:5])
     table = "--table" in sys.argv
     dt = float(elfric_scene(elfric, [1.0], trace=True)[0]["t"])

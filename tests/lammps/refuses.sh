@@ -1,9 +1,9 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: MIT
-# elfric-lammps refuses what it cannot do exactly, each with a message that says why:
-# 3D input (no two-component memory yet), a missing 'comm_modify vel yes', a bad capacity,
-# a restitution outside (0.01, 1], an unknown tension mode, a plane type not in the pair, a plane
-# whose atoms are not frozen.
+# elfric-lammps refuses what it cannot do, each with a message that says why: 3D input without
+# atom IDs (the memory is kept from the atom of the lower ID), a missing 'comm_modify vel yes', a
+# bad capacity, a restitution outside (0.01, 1], an unknown tension mode, a plane type not in the
+# pair, a plane whose atoms are not frozen. 3D input itself runs (two overlapping spheres).
 set -uo pipefail
 lmp=$1
 work=$(mktemp -d)
@@ -25,10 +25,10 @@ units si
 atom_style sphere
 boundary f f p
 $2
-region box block -0.1 0.1 -0.1 0.1 -0.01 0.01
+region box block -0.1 0.1 -0.1 0.1 -0.1 0.1
 create_box 1 box
-create_atoms 1 single -0.01 0 0 units box
-create_atoms 1 single 0.01 0 0 units box
+create_atoms 1 single -0.00999 0 0 units box
+create_atoms 1 single 0.00999 0 0 units box
 set type 1 diameter 0.02
 pair_style elfric $3
 pair_coeff * * hertz 2.1e11 0.3 friction 0.3 ${4:-}
@@ -36,7 +36,13 @@ fix move all nve/sphere
 run 1
 IN
 }
-scene 3 "comm_modify vel yes" "" | expect "3D input" "dimension 3 needs elfric's two-component (vector) tangential memory"
+scene 3 "comm_modify vel yes" "" > "$work/in3"
+if ! "$lmp" -in "$work/in3" -log none > "$work/out" 2>&1 || grep -q ERROR "$work/out"; then
+  echo "FAIL: 3D input must run:"; cat "$work/out"; exit 1
+fi
+echo "ok: 3D input runs"
+scene 3 "comm_modify vel yes
+atom_modify id no" "" | expect "3D without atom IDs" "dimension 3 needs atom IDs .*'atom_modify id no' is not supported"
 scene 2 "" "" | expect "no ghost velocities" "add 'comm_modify vel yes'"
 scene 2 "comm_modify vel yes" "capacity 5" | expect "capacity 5" "capacity = 5 must be one of 4, 8, 16, 32, 64"
 scene 2 "comm_modify vel yes" "exchange maybe" | expect "exchange maybe" "exchange = 'maybe' must be yes or no"
