@@ -1,6 +1,6 @@
 # SPDX-License-Identifier: MIT
 # libelfric_c: the C API (capi/elfric.h), a shared library over the static elfric; exported as elfric::c.
-add_library(elfric_c SHARED elfric_c.cpp)
+add_library(elfric_c SHARED elfric_c.cpp elfric_vector_c.cpp)
 add_library(elfric::c ALIAS elfric_c)
 target_sources(elfric_c PUBLIC FILE_SET HEADERS BASE_DIRS ${PROJECT_SOURCE_DIR} FILES elfric.h)
 target_include_directories(elfric_c PUBLIC

@@ -24,16 +24,26 @@ inline void require_step_inputs(double zeta, double xi) {
   if (!std::isfinite(xi)) throw invalid_parameter("step", "xi", xi, "finite");
 }
 
-/// The host's arrays; strides in bytes, 0 = packed doubles.
+/// One of the host's arrays of doubles: the first element and the stride in bytes (0 = packed).
+template <class T>
+struct host_array {
+  T* data;
+  std::size_t stride;
+  [[nodiscard]] strided<T> view() const noexcept {
+    return {data, static_cast<std::ptrdiff_t>(stride ? stride : sizeof(double))};
+  }
+};
+/// An optional output; when the host passes NULL every contact writes the one double `unwanted`.
+inline strided<double> optional_output(host_array<double> out, double& unwanted) noexcept {
+  return out.data ? out.view() : strided<double>(&unwanted, 0);
+}
+
+/// The host's arrays (the states' stride is never 0 here: the caller resolves it to the block size).
 struct batch_arrays {
   unsigned char* states;
   std::size_t state_stride;
-  const double* u;
-  std::size_t u_stride;
-  const double* v;
-  std::size_t v_stride;
-  double* fx;  ///< may be null
-  std::size_t fx_stride;
+  host_array<const double> u, v;
+  host_array<double> fx;  ///< data may be null
 };
 
 /// The same exception type, its message prefixed with the contact's index.
@@ -50,11 +60,13 @@ struct batch_arrays {
   }
 }
 
-/// The header of a payload's block: the 24 bytes before it.
-template <std::size_t N>
-void check_block_of(const fixed_state<N>& st, std::uint64_t tag) {
-  const state_header h = checked_header(reinterpret_cast<const unsigned char*>(&st) - sizeof(state_header), tag);
+/// The header of a payload's block (the 24 bytes before it): of kind K, this engine and contact 0's capacity.
+template <const block_kind& K = scalar_block, class State>
+void check_block_of(const State& st, std::uint64_t tag) {
+  constexpr std::size_t N = decltype(st.bands)::max_size();
+  const state_header h = checked_header(reinterpret_cast<const unsigned char*>(&st) - sizeof(state_header), tag, K);
   if (h.capacity != N) throw bad_state(fmt::format("state: capacity {}, but contact 0 has {}", h.capacity, N));
+  check_payload_size<State>(h);
 }
 
 /// The engine as step_batch sees it: each step checks its block's header and the inputs first,
@@ -83,11 +95,10 @@ void step_batch_loop(const Engine& engine, [[maybe_unused]] elfric_control contr
                      std::uint64_t tag, std::size_t& stepped) {
   using Law = std::decay_t<decltype(engine.law())>;
   if (n == 0) return;  // the host's pointers may then be null: no view of them is formed
-  const auto stride = [](std::size_t s) { return static_cast<std::ptrdiff_t>(s ? s : sizeof(double)); };
-  double unwanted = 0;  // F_x not asked for: every contact writes this one double (stride 0)
-  const strided<double> fx = a.fx ? strided<double>(a.fx, stride(a.fx_stride)) : strided<double>(&unwanted, 0);
+  double unwanted = 0;
+  const strided<double> fx = optional_output(a.fx, unwanted);
   const strided<fixed_state<N>> states(&payload<N>(a.states), static_cast<std::ptrdiff_t>(a.state_stride));
-  const strided<const double> u(a.u, stride(a.u_stride)), v(a.v, stride(a.v_stride));
+  const strided<const double> u = a.u.view(), v = a.v.view();
   if constexpr (Law::has_finite_approach) {
     if (control != ELFRIC_FORCE) {
       try {

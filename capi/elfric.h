@@ -25,13 +25,16 @@ extern "C" {
 
 /* The layout of a state block; elfric_state_check refuses blocks of another version. */
 #define ELFRIC_STATE_LAYOUT_VERSION 2
+/* The layout of a two-component (vector) state block, versioned on its own. */
+#define ELFRIC_VECTOR_STATE_LAYOUT_VERSION 1
 
 typedef enum elfric_status {
   ELFRIC_OK = 0,
   ELFRIC_INVALID_ARGUMENT = 1, /* a parameter outside its domain, malformed text, a NULL pointer */
   ELFRIC_MODEL_ERROR = 2,      /* the model cannot answer: force control at or beyond sliding */
   ELFRIC_BAD_STATE = 3,        /* not a state of this engine: uninitialised, other layout, other engine */
-  ELFRIC_UNSUPPORTED = 4,      /* displacement control for a law without a finite approach */
+  ELFRIC_UNSUPPORTED = 4,      /* displacement control for a law without a finite approach; the vector form
+                                  for a law that is not 3D with a finite approach, or a merging engine */
   ELFRIC_OUT_OF_MEMORY = 5,
   ELFRIC_INTERNAL_ERROR = 6
 } elfric_status;
@@ -158,6 +161,51 @@ ELFRIC_API int elfric_pressure(const elfric_engine* engine, const void* state, s
 ELFRIC_API int elfric_step_batch(const elfric_engine* engine, int control, size_t n, void* states, size_t state_stride,
                       const double* u, size_t u_stride, const double* v, size_t v_stride, double* fx,
                       size_t fx_stride, size_t* done);
+
+/* ---- two tangential components: xi and F_t in R^2 (docs/c_api.md, "Two tangential components") ----
+ * The same engine handle, its two-component form: for axisymmetric (3D) laws with a finite
+ * approach (else ELFRIC_UNSUPPORTED, naming the law) and an engine made with merge_tolerance = 0
+ * (the vector engine has none: else ELFRIC_UNSUPPORTED). Displacement control only.
+ * Vector blocks are their own kind: a scalar block given to these functions, or a vector block
+ * to the scalar ones, is ELFRIC_BAD_STATE. Same capacities (4, 8, 16, 32, 64), same alignment. */
+ELFRIC_API size_t elfric_vector_state_size(const elfric_engine* engine, int capacity); /* 0 on failure */
+ELFRIC_API int elfric_vector_state_init(const elfric_engine* engine, int capacity, void* state, size_t size);
+ELFRIC_API int elfric_vector_state_check(const elfric_engine* engine, const void* state);
+
+typedef struct elfric_vector_step_result {
+  int regime;                  /* an elfric_regime */
+  double sliding_x, sliding_y; /* rigid sliding of the whole contact in the step (gross slip only) */
+} elfric_vector_step_result;
+
+/* A straight segment to (zeta, xi_x, xi_y) (out may be NULL). Non-finite inputs: ELFRIC_INVALID_ARGUMENT. */
+ELFRIC_API int elfric_vector_step(const elfric_engine* engine, void* state, double zeta, double xi_x, double xi_y,
+                                  elfric_vector_step_result* out);
+
+typedef struct elfric_vector_contact {
+  double lambda;                                 /* zeta (stored negative after a separation) */
+  double xi_x, xi_y;                             /* rigid tangential displacement */
+  double normal_force;                           /* F_z */
+  double tangential_force_x, tangential_force_y; /* F_x, F_y */
+  double dissipation;                            /* cumulative (when tracked) */
+  int bands;                                     /* bands in memory */
+} elfric_vector_contact;
+ELFRIC_API int elfric_vector_contact_get(const elfric_engine* engine, const void* state, elfric_vector_contact* out);
+
+/* The pair spun by angle (radians, from t1 towards t2) about the normal: xi, F and the whole
+ * memory turn by angle in the tangent basis. */
+ELFRIC_API int elfric_vector_twist(const elfric_engine* engine, void* state, double angle);
+/* The normal moved: each frame is 9 doubles, the rows t1, t2, n (row-major: t1x t1y t1z t2x ... nz),
+ * orthonormal and right-handed (n = t1 x t2) to 1e-12, else ELFRIC_INVALID_ARGUMENT. The memory is
+ * re-expressed in `to` by the minimal rotation taking n to n'; ELFRIC_MODEL_ERROR when n' = -n. */
+ELFRIC_API int elfric_vector_tilt(const elfric_engine* engine, void* state, const double from[9], const double to[9]);
+
+/* One displacement step of n contacts, as elfric_step_batch: strides in bytes (0: packed), fx
+ * and fy (F after the step) may each be NULL, all states of one capacity; on failure at contact
+ * i, contacts 0..i-1 are stepped, i.. are not, *done = i and the message starts "contact i:". */
+ELFRIC_API int elfric_vector_step_batch(const elfric_engine* engine, size_t n, void* states, size_t state_stride,
+                                        const double* zeta, size_t zeta_stride, const double* xi_x,
+                                        size_t xi_x_stride, const double* xi_y, size_t xi_y_stride, double* fx,
+                                        size_t fx_stride, double* fy, size_t fy_stride, size_t* done);
 
 #ifdef __cplusplus
 }

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
 // The C API over the library: handles around any_law / any_engine, exceptions turned into status codes.
+// The two-component functions are in elfric_vector_c.cpp.
 #include <cmath>
 #include <cstdint>
 #include <new>
@@ -18,75 +19,14 @@
 
 #include "batch_loop.hpp"
 #include "elfric.h"
+#include "guarded.hpp"
+#include "handles.hpp"
 #include "state_block.hpp"
-
-struct elfric_pair {
-  elfric::contact_pair pair;
-};
-
-struct elfric_law {
-  elfric::any_law law;
-  std::string name;
-  std::string description;  ///< canonical text of name, parameters and bodies: the engines' tags start here
-};
-
-struct elfric_engine {
-  elfric::any_engine engine;
-  bool finite_approach;
-  std::uint64_t tag;
-};
 
 namespace {
 
 using namespace elfric;
-using elfric::capi::bad_state;
-
-thread_local std::string last_error;
-
-class unsupported : public std::logic_error {
- public:
-  using std::logic_error::logic_error;
-};
-
-/// Runs body; any exception becomes a status and the thread's message. Nothing escapes.
-template <class Body>
-int guarded(Body&& body) noexcept {
-  try {
-    body();
-    return ELFRIC_OK;
-  } catch (const bad_state& e) {
-    last_error = e.what();
-    return ELFRIC_BAD_STATE;
-  } catch (const unsupported& e) {
-    last_error = e.what();
-    return ELFRIC_UNSUPPORTED;
-  } catch (const std::invalid_argument& e) {  // invalid_parameter, input_error
-    last_error = e.what();
-    return ELFRIC_INVALID_ARGUMENT;
-  } catch (const model_error& e) {
-    last_error = e.what();
-    return ELFRIC_MODEL_ERROR;
-  } catch (const std::bad_alloc&) {
-    last_error = "out of memory";
-    return ELFRIC_OUT_OF_MEMORY;
-  } catch (const std::exception& e) {
-    last_error = fmt::format("internal error: {}", e.what());
-    return ELFRIC_INTERNAL_ERROR;
-  } catch (...) {
-    last_error = "internal error: unknown exception";
-    return ELFRIC_INTERNAL_ERROR;
-  }
-}
-
-template <class T>
-T* need_ptr(T* p, const char* what) {
-  if (p == nullptr) throw std::invalid_argument(fmt::format("{} = NULL", what));
-  return p;
-}
-template <class T>
-T& need(T* p, const char* what) {
-  return *need_ptr(p, what);
-}
+using capi::bad_state, capi::guarded, capi::need, capi::need_ptr, capi::unsupported, capi::with_block_capacity;
 
 double finite(const char* owner, const char* name, double v) {
   if (!std::isfinite(v)) throw invalid_parameter(owner, name, v, "finite");
@@ -117,19 +57,6 @@ int law_query(const elfric_law* law, double* out, Read read) {
   });
 }
 
-/// Calls run(integral_constant<N>) for a capacity the C API offers.
-template <class Run>
-auto with_block_capacity(std::size_t capacity, Run&& run) {
-  switch (capacity) {
-    case 4: return run(std::integral_constant<std::size_t, 4>{});
-    case 8: return run(std::integral_constant<std::size_t, 8>{});
-    case 16: return run(std::integral_constant<std::size_t, 16>{});
-    case 32: return run(std::integral_constant<std::size_t, 32>{});
-    case 64: return run(std::integral_constant<std::size_t, 64>{});
-    default: throw std::invalid_argument(fmt::format("capacity = {} must be one of 4, 8, 16, 32, 64", capacity));
-  }
-}
-
 /// Visits the engine and the state's fixed_state<N> once: run(engine, state).
 template <class Run>
 void with_state(const elfric_engine* engine, const void* block, Run&& run) {
@@ -137,9 +64,7 @@ void with_state(const elfric_engine* engine, const void* block, Run&& run) {
   const auto header = capi::checked_header(block, e.tag);
   with_block_capacity(header.capacity, [&](auto n) {
     constexpr std::size_t N = decltype(n)::value;
-    if (header.payload_size != sizeof(fixed_state<N>))
-      throw bad_state(fmt::format("state: payload of {} bytes, but this library's capacity-{} state has {}",
-                                  header.payload_size, N, sizeof(fixed_state<N>)));
+    capi::check_payload_size<fixed_state<N>>(header);
     std::visit([&](const auto& eng) { run(eng, capi::payload<N>(const_cast<void*>(block))); }, e.engine);
   });
 }
@@ -176,7 +101,7 @@ int points_query(const elfric_engine* engine, const void* state, std::size_t n, 
 
 extern "C" {
 
-const char* elfric_last_error(void) { return last_error.c_str(); }
+const char* elfric_last_error(void) { return capi::last_error.c_str(); }
 const char* elfric_version(void) { return "0.1.0"; }
 
 int elfric_pair_equal(double E, double nu, elfric_pair** out) {
@@ -260,7 +185,10 @@ int elfric_engine_create(const elfric_law* law, double f, double kappa, const el
     any_engine engine = make_engine(l.law, f, kappa, history_options{o.merge_tolerance, o.track_dissipation != 0});
     const std::string config = fmt::format("{}|f={}|kappa={}|delta={}|track={}", l.description, f, kappa,
                                            o.merge_tolerance, o.track_dissipation != 0);
-    slot = new elfric_engine{std::move(engine), elfric_law_has_finite_approach(law) == 1, fnv1a(config)};
+    // The two-component form is made here, once, so that the handle stays immutable (shared by threads).
+    std::optional<any_vector_engine> vector = make_vector_engine(l.law, f, kappa, o.track_dissipation != 0);
+    slot = new elfric_engine{std::move(engine), elfric_law_has_finite_approach(law) == 1, fnv1a(config),
+                             std::move(vector), l.name, o.merge_tolerance};
   });
 }
 void elfric_engine_destroy(elfric_engine* engine) { delete engine; }
@@ -269,8 +197,7 @@ size_t elfric_state_size(const elfric_engine* engine, int capacity) {
   std::size_t size = 0;
   guarded([&] {
     need(engine, "engine");
-    if (capacity < 0) throw std::invalid_argument(fmt::format("capacity = {} must be one of 4, 8, 16, 32, 64", capacity));
-    size = with_block_capacity(static_cast<std::size_t>(capacity), [](auto n) { return capi::block_size<n()>; });
+    size = with_block_capacity(capacity, [](auto n) { return capi::block_size<n()>; });
   });
   return size;
 }
@@ -278,20 +205,7 @@ size_t elfric_state_size(const elfric_engine* engine, int capacity) {
 int elfric_state_init(const elfric_engine* engine, int capacity, void* state, size_t size) {
   return guarded([&] {
     const auto& e = need(engine, "engine");
-    if (capacity < 0) throw std::invalid_argument(fmt::format("capacity = {} must be one of 4, 8, 16, 32, 64", capacity));
-    with_block_capacity(static_cast<std::size_t>(capacity), [&](auto n) {
-      constexpr std::size_t N = decltype(n)::value;
-      if (state == nullptr) throw std::invalid_argument("state = NULL");
-      if (size < capi::block_size<N>)
-        throw std::invalid_argument(
-            fmt::format("size = {}, but a capacity-{} state needs {} bytes", size, N, capi::block_size<N>));
-      if (reinterpret_cast<std::uintptr_t>(state) % alignof(double) != 0)
-        throw std::invalid_argument(fmt::format("state = {}: not 8-byte aligned", state));
-      const capi::state_header h{capi::state_magic, ELFRIC_STATE_LAYOUT_VERSION, static_cast<std::uint16_t>(N),
-                                 static_cast<std::uint32_t>(sizeof(fixed_state<N>)), 0, e.tag};
-      std::memcpy(state, &h, sizeof h);
-      new (static_cast<unsigned char*>(state) + sizeof h) fixed_state<N>{};
-    });
+    with_block_capacity(capacity, [&](auto n) { capi::init_block<capi::scalar_block, n()>(state, size, e.tag); });
   });
 }
 
@@ -368,7 +282,7 @@ int elfric_step_batch(const elfric_engine* engine, int control, size_t n, void* 
           [&](const auto& eng) {
             const capi::batch_arrays arrays{static_cast<unsigned char*>(states),
                                             state_stride ? state_stride : capi::block_size<N>,
-                                            u, u_stride, v, v_stride, fx, fx_stride};
+                                            {u, u_stride}, {v, v_stride}, {fx, fx_stride}};
             capi::step_batch_loop<N>(eng, static_cast<elfric_control>(control), n, arrays, e.tag, stepped);
           },
           e.engine);

@@ -9,16 +9,17 @@
 namespace elfric {
 
 namespace detail {
-template <class Variant>
+/// std::variant<Engine<L>...> for the alternatives L of Variant (the scalar and the vector engines).
+template <template <class> class Engine, class Variant>
 struct engines_of;
-template <class... Law>
-struct engines_of<std::variant<Law...>> {
-  using type = std::variant<tangential_law<Law>...>;
+template <template <class> class Engine, class... Law>
+struct engines_of<Engine, std::variant<Law...>> {
+  using type = std::variant<Engine<Law>...>;
 };
 }  // namespace detail
 
 /// tangential_law<L> for every alternative L of any_law, in the same order.
-using any_engine = detail::engines_of<any_law>::type;
+using any_engine = detail::engines_of<tangential_law, any_law>::type;
 
 /// The engine of `law` (f, κ and the options validated by tangential_law's constructor).
 inline any_engine make_engine(const any_law& law, double friction, double kappa, history_options options = {}) {

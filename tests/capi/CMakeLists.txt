@@ -1,6 +1,6 @@
 # SPDX-License-Identifier: MIT
 # The C API (issue 13): Catch2 against the C++ library; the C and Fortran examples against the C++ scene.
-add_executable(elfric_capi_tests test_capi.cpp)
+add_executable(elfric_capi_tests test_capi.cpp test_capi_vector.cpp)
 target_link_libraries(elfric_capi_tests PRIVATE elfric::c elfric::elfric Catch2::Catch2WithMain)
 find_package(Threads REQUIRED)
 target_link_libraries(elfric_capi_tests PRIVATE Threads::Threads)

@@ -17,52 +17,18 @@
 #include <elfric/models/law_registry.hpp>
 #include <elfric/models/material.hpp>
 
+#include "capi_fixtures.hpp"
+
 namespace {
 
 using namespace elfric;
-
-struct handles {
-  elfric_pair* pair = nullptr;
-  elfric_law* law = nullptr;
-  elfric_engine* engine = nullptr;
-  ~handles() {
-    elfric_engine_destroy(engine);
-    elfric_law_destroy(law);
-    elfric_pair_destroy(pair);
-  }
-};
-
-constexpr double E = 210e9, nu = 0.3, radius = 0.005, f = 0.3;
-
-void make_hertz(handles& h, double friction = f, int track = 1) {
-  REQUIRE(elfric_pair_equal(E, nu, &h.pair) == ELFRIC_OK);
-  REQUIRE(elfric_law_create("hertz", "R=0.005", h.pair, &h.law) == ELFRIC_OK);
-  elfric_engine_options o;
-  elfric_engine_options_default(&o);
-  o.track_dissipation = track;
-  elfric_pair_constants c;
-  REQUIRE(elfric_pair_get(h.pair, &c) == ELFRIC_OK);
-  REQUIRE(elfric_engine_create(h.law, friction, c.compliance_ratio, &o, &h.engine) == ELFRIC_OK);
-}
-
-/// A state block in 8-aligned storage.
-struct block {
-  std::vector<double> storage;
-  block(const elfric_engine* e, int capacity) : storage(elfric_state_size(e, capacity) / sizeof(double) + 1) {
-    REQUIRE(elfric_state_init(e, capacity, data(), bytes()) == ELFRIC_OK);
-  }
-  void* data() { return storage.data(); }
-  [[nodiscard]] std::size_t bytes() const { return storage.size() * sizeof(double); }
-};
+using namespace capi_test;
 
 elfric_contact contact_of(const elfric_engine* e, const void* st) {
   elfric_contact c{};
   REQUIRE(elfric_contact_get(e, st, &c) == ELFRIC_OK);
   return c;
 }
-
-const contact_pair steel = contact_pair::equal(material(E, nu));
-const hertz_law hertz(steel.effective_modulus(), radius);
 
 /// A random walk in (ζ, ξ) with exact coincidences: back to a turning point, back to an earlier level, zero steps.
 std::vector<std::pair<double, double>> path_with_coincidences(unsigned seed, int n) {
@@ -253,14 +219,7 @@ TEST_CASE("capi state blocks", "[capi]") {
   CHECK_THAT(elfric_last_error(), Catch::Contains("another law, f, kappa or options"));
   CHECK(elfric_step(other.engine, a.data(), 1e-6, 0, nullptr) == ELFRIC_BAD_STATE);
   // Garbage, another layout version, misaligned, too small, a capacity not offered.
-  std::vector<double> garbage(a.storage.size(), 1.0);
-  CHECK(elfric_state_check(h.engine, garbage.data()) == ELFRIC_BAD_STATE);
-  CHECK_THAT(elfric_last_error(), Catch::Contains("bad magic"));
-  std::vector<double> old(a.storage);
-  const std::uint16_t version = ELFRIC_STATE_LAYOUT_VERSION + 1;
-  std::memcpy(reinterpret_cast<unsigned char*>(old.data()) + 4, &version, 2);
-  CHECK(elfric_state_check(h.engine, old.data()) == ELFRIC_BAD_STATE);
-  CHECK_THAT(elfric_last_error(), Catch::Contains("layout version " + std::to_string(version)));
+  require_damaged_refused(elfric_state_check, h.engine, a, ELFRIC_STATE_LAYOUT_VERSION);
   CHECK(elfric_state_check(h.engine, reinterpret_cast<unsigned char*>(a.data()) + 4) == ELFRIC_BAD_STATE);
   CHECK(elfric_state_init(h.engine, 16, a.data(), 100) == ELFRIC_INVALID_ARGUMENT);
   CHECK_THAT(elfric_last_error(), Catch::Contains("size = 100"));
