@@ -98,8 +98,11 @@ coverage follow(const elfric_engine* c_engine, block& st, const Engine& engine, 
 }
 
 const contact_frame lab{{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
-/// lab turned by `a` about t1: the rows t1, t2, n as the C API takes them.
-contact_frame tilted(double a) { return {{1, 0, 0}, {0, std::cos(a), std::sin(a)}, {0, -std::sin(a), std::cos(a)}}; }
+/// lab tilted by `a` about t1, its tangent basis then turned by `b` about the new normal.
+contact_frame tilted(double a, double b) {
+  const double ca = std::cos(a), sa = std::sin(a), cb = std::cos(b), sb = std::sin(b);
+  return {{cb, sb * ca, sb * sa}, {-sb, cb * ca, cb * sa}, {0, -sa, ca}};
+}
 std::vector<double> rows_of(const contact_frame& fr) {
   return {fr.t1[0], fr.t1[1], fr.t1[2], fr.t2[0], fr.t2[1], fr.t2[2], fr.n[0], fr.n[1], fr.n[2]};
 }
@@ -150,10 +153,12 @@ TEST_CASE("capi vector twist tilt", "[capi][vector]") {
   REQUIRE(elfric_vector_twist(h.engine, st.data(), 0.7) == ELFRIC_OK);
   twist_memory(ref, 0.7);
   REQUIRE(same_payload(st, ref));
-  const std::vector<double> from = rows_of(lab), to = rows_of(tilted(0.2));
+  const std::vector<double> from = rows_of(lab), to = rows_of(tilted(0.2, 0.5));
+  const std::vector<double> untilted(st.storage);
   REQUIRE(elfric_vector_tilt(h.engine, st.data(), from.data(), to.data()) == ELFRIC_OK);
-  tilt_memory(ref, lab, tilted(0.2));
+  tilt_memory(ref, lab, tilted(0.2, 0.5));
   REQUIRE(same_payload(st, ref));
+  CHECK(st.storage != untilted);
   follow(h.engine, st, engine, ref, {{2e-6, 0.1e-6, 0.2e-6}, {1.7e-6, -0.1e-6, 0}});
 }
 
