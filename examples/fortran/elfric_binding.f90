@@ -1,5 +1,5 @@
 ! SPDX-License-Identifier: MIT
-! Fortran 2008 interfaces to the part of elfric's C API (capi/elfric.h) the example uses, through iso_c_binding.
+! Fortran 2008 interfaces to the part of elfric's C API (capi/elfric.h) the examples use, through iso_c_binding.
 module elfric_binding
   use, intrinsic :: iso_c_binding
   implicit none
@@ -15,6 +15,17 @@ module elfric_binding
     real(c_double) :: stick_level, stick_radius, contact_radius
     integer(c_int) :: slip_direction, bands
     real(c_double) :: dfx_dxi_forward, dfx_dxi_backward, dfx_dzeta_loading, dfx_dzeta_unloading
+  end type
+
+  ! Two tangential components (capi/elfric.h, docs/c_api.md "Two tangential components").
+  type, bind(c) :: elfric_vector_step_result
+    integer(c_int) :: regime
+    real(c_double) :: sliding_x, sliding_y
+  end type
+
+  type, bind(c) :: elfric_vector_contact
+    real(c_double) :: lambda, xi_x, xi_y, normal_force, tangential_force_x, tangential_force_y, dissipation
+    integer(c_int) :: bands
   end type
 
   interface
@@ -100,6 +111,66 @@ module elfric_binding
       type(c_ptr), value :: engine
       real(c_double), dimension(*) :: state
       type(elfric_contact) :: contact
+      integer(c_int) :: status
+    end function
+    function elfric_vector_state_size(engine, capacity) bind(c) result(bytes)
+      import :: c_int, c_ptr, c_size_t
+      type(c_ptr), value :: engine
+      integer(c_int), value :: capacity
+      integer(c_size_t) :: bytes
+    end function
+    function elfric_vector_state_init(engine, capacity, state, bytes) bind(c) result(status)
+      import :: c_double, c_int, c_ptr, c_size_t
+      type(c_ptr), value :: engine
+      integer(c_int), value :: capacity
+      real(c_double), dimension(*) :: state
+      integer(c_size_t), value :: bytes
+      integer(c_int) :: status
+    end function
+    function elfric_vector_state_check(engine, state) bind(c) result(status)
+      import :: c_double, c_int, c_ptr
+      type(c_ptr), value :: engine
+      real(c_double), dimension(*) :: state
+      integer(c_int) :: status
+    end function
+    ! result: c_null_ptr, or c_loc of an elfric_vector_step_result
+    function elfric_vector_step(engine, state, zeta, xi_x, xi_y, result) bind(c) result(status)
+      import :: c_double, c_int, c_ptr
+      type(c_ptr), value :: engine, result
+      real(c_double), dimension(*) :: state
+      real(c_double), value :: zeta, xi_x, xi_y
+      integer(c_int) :: status
+    end function
+    function elfric_vector_contact_get(engine, state, contact) bind(c) result(status)
+      import :: c_double, c_int, c_ptr, elfric_vector_contact
+      type(c_ptr), value :: engine
+      real(c_double), dimension(*) :: state
+      type(elfric_vector_contact) :: contact
+      integer(c_int) :: status
+    end function
+    function elfric_vector_twist(engine, state, angle) bind(c) result(status)
+      import :: c_double, c_int, c_ptr
+      type(c_ptr), value :: engine
+      real(c_double), dimension(*) :: state
+      real(c_double), value :: angle
+      integer(c_int) :: status
+    end function
+    ! from, to: the rows t1, t2, n of each frame, t1 in elements 1-3 (C's row-major 3 x 3)
+    function elfric_vector_tilt(engine, state, from, to) bind(c) result(status)
+      import :: c_double, c_int, c_ptr
+      type(c_ptr), value :: engine
+      real(c_double), dimension(*) :: state
+      real(c_double), dimension(9) :: from, to
+      integer(c_int) :: status
+    end function
+    ! Strides in bytes (0: packed). fx, fy must be arrays here (the C API also takes NULL).
+    function elfric_vector_step_batch(engine, n, states, state_stride, zeta, zeta_stride, xi_x, xi_x_stride, &
+                                      xi_y, xi_y_stride, fx, fx_stride, fy, fy_stride, done) bind(c) result(status)
+      import :: c_double, c_int, c_ptr, c_size_t
+      type(c_ptr), value :: engine
+      integer(c_size_t), value :: n, state_stride, zeta_stride, xi_x_stride, xi_y_stride, fx_stride, fy_stride
+      real(c_double), dimension(*) :: states, zeta, xi_x, xi_y, fx, fy
+      integer(c_size_t) :: done
       integer(c_int) :: status
     end function
   end interface

@@ -46,6 +46,21 @@ if(CMAKE_Fortran_COMPILER)
            COMMAND ${CMAKE_COMMAND} -DEXAMPLE=$<TARGET_FILE:elfric_example_fortran>
                    -DREFERENCE=$<TARGET_FILE:elfric_scene_fretting> -DTOLERANCE=1e-15
                    -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/example_fortran -P ${CMAKE_CURRENT_SOURCE_DIR}/compare_outputs.cmake)
+  # The two-component form: a circular orbit, twist, tilt and batch, against the C++ vector engine.
+  add_executable(elfric_example_fortran_orbit ${PROJECT_SOURCE_DIR}/examples/fortran/elfric_binding.f90
+                                              ${PROJECT_SOURCE_DIR}/examples/fortran/orbit.f90)
+  set_target_properties(elfric_example_fortran_orbit PROPERTIES Fortran_STANDARD 2008 LINKER_LANGUAGE Fortran
+                        Fortran_MODULE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/fortran_orbit_modules)
+  target_compile_options(elfric_example_fortran_orbit PRIVATE -std=f2008 -Wall -Werror)
+  target_link_libraries(elfric_example_fortran_orbit PRIVATE elfric::c)
+  add_executable(elfric_vector_orbit vector_orbit.cpp)
+  target_link_libraries(elfric_vector_orbit PRIVATE elfric::elfric)
+  target_compile_options(elfric_vector_orbit PRIVATE ${ELFRIC_WARNINGS})
+  file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/example_fortran_orbit)
+  add_test(NAME capi.example_fortran_orbit
+           COMMAND ${CMAKE_COMMAND} -DEXAMPLE=$<TARGET_FILE:elfric_example_fortran_orbit>
+                   -DREFERENCE=$<TARGET_FILE:elfric_vector_orbit> -DTOLERANCE=0
+                   -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/example_fortran_orbit -P ${CMAKE_CURRENT_SOURCE_DIR}/compare_outputs.cmake)
 else()
   message(STATUS "examples/fortran skipped: no Fortran compiler (apt install gfortran)")
 endif()
