@@ -6,6 +6,7 @@
 #include <cstring>
 #include <limits>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <catch2/catch.hpp>
@@ -171,7 +172,10 @@ TEST_CASE("capi vector state blocks", "[capi][vector]") {
   CHECK(elfric_vector_state_size(h.engine, 8) == 24 + sizeof(fixed_vector_state<8>));
   CHECK(elfric_vector_state_size(h.engine, 16) == 24 + sizeof(fixed_vector_state<16>));
   CHECK(elfric_vector_state_size(h.engine, 32) == 24 + sizeof(fixed_vector_state<32>));
-  CHECK(elfric_vector_state_size(h.engine, 64) == 24 + 72 + 48 * 64);  // the 48N + 72 of docs/c_api.md
+  CHECK(elfric_vector_state_size(h.engine, 64) == 24 + sizeof(fixed_vector_state<64>));
+  // docs/c_api.md's table: 48N + 96 bytes
+  for (const auto& [capacity, bytes] : {std::pair{4, 288}, {8, 480}, {16, 864}, {32, 1632}, {64, 3168}})
+    CHECK(elfric_vector_state_size(h.engine, capacity) == std::size_t(bytes));
   block a = vector_block(h.engine, 16);
   for (const vertex& v : vector_path()) REQUIRE(elfric_vector_step(h.engine, a.data(), v.zeta, v.x, v.y, nullptr) == 0);
   std::vector<double> restart(a.storage);
@@ -401,4 +405,24 @@ TEST_CASE("capi vector unsupported", "[capi][vector]") {
   CHECK_THAT(elfric_last_error(), Catch::StartsWith("two tangential components: engine merge_tolerance = 0.001"));
   std::vector<double> storage(1000);
   CHECK(elfric_vector_state_init(merging.engine, 16, storage.data(), storage.size() * 8) == ELFRIC_UNSUPPORTED);
+}
+
+TEST_CASE("capi vector collinear", "[capi][vector]") {
+  // Along x the vector functions give the scalar functions' F_x and dissipation (docs/c_api.md).
+  handles h;
+  make_hertz(h);
+  for (int capacity : {4, 64}) {
+    block scalar(h.engine, capacity), vector = vector_block(h.engine, capacity);
+    for (const vertex& v : vector_path()) {
+      REQUIRE(elfric_step(h.engine, scalar.data(), v.zeta, v.x, nullptr) == ELFRIC_OK);
+      REQUIRE(elfric_vector_step(h.engine, vector.data(), v.zeta, v.x, 0, nullptr) == ELFRIC_OK);
+      elfric_contact s;
+      REQUIRE(elfric_contact_get(h.engine, scalar.data(), &s) == ELFRIC_OK);
+      const elfric_vector_contact c = vector_contact_of(h.engine, vector.data());
+      REQUIRE(c.tangential_force_x == s.tangential_force);
+      REQUIRE(c.tangential_force_y == 0);
+      REQUIRE(c.dissipation == s.dissipation);
+      REQUIRE(c.bands == s.bands);
+    }
+  }
 }
