@@ -35,32 +35,27 @@ include(CheckLanguage)
 check_language(Fortran)
 if(CMAKE_Fortran_COMPILER)
   enable_language(Fortran)
-  add_executable(elfric_example_fortran ${PROJECT_SOURCE_DIR}/examples/fortran/elfric_binding.f90
-                                        ${PROJECT_SOURCE_DIR}/examples/fortran/mindlin.f90)
-  set_target_properties(elfric_example_fortran PROPERTIES Fortran_STANDARD 2008 LINKER_LANGUAGE Fortran
-                        Fortran_MODULE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/fortran_modules)
-  target_compile_options(elfric_example_fortran PRIVATE -std=f2008 -Wall -Werror)
-  target_link_libraries(elfric_example_fortran PRIVATE elfric::c)
-  file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/example_fortran)
-  add_test(NAME capi.example_fortran
-           COMMAND ${CMAKE_COMMAND} -DEXAMPLE=$<TARGET_FILE:elfric_example_fortran>
-                   -DREFERENCE=$<TARGET_FILE:elfric_scene_fretting> -DTOLERANCE=1e-15
-                   -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/example_fortran -P ${CMAKE_CURRENT_SOURCE_DIR}/compare_outputs.cmake)
-  # The two-component form: a circular orbit, twist, tilt and batch, against the C++ vector engine.
-  add_executable(elfric_example_fortran_orbit ${PROJECT_SOURCE_DIR}/examples/fortran/elfric_binding.f90
-                                              ${PROJECT_SOURCE_DIR}/examples/fortran/orbit.f90)
-  set_target_properties(elfric_example_fortran_orbit PROPERTIES Fortran_STANDARD 2008 LINKER_LANGUAGE Fortran
-                        Fortran_MODULE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/fortran_orbit_modules)
-  target_compile_options(elfric_example_fortran_orbit PRIVATE -std=f2008 -Wall -Werror)
-  target_link_libraries(elfric_example_fortran_orbit PRIVATE elfric::c)
+  # One example: the bindings module and examples/fortran/<program>; ctest <test> compares its numbers with <reference>'s.
+  function(elfric_fortran_example target program test reference tolerance)
+    string(REPLACE "elfric_" "" work ${target})
+    add_executable(${target} ${PROJECT_SOURCE_DIR}/examples/fortran/elfric_binding.f90
+                             ${PROJECT_SOURCE_DIR}/examples/fortran/${program})
+    set_target_properties(${target} PROPERTIES Fortran_STANDARD 2008 LINKER_LANGUAGE Fortran
+                          Fortran_MODULE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/${work}_modules)
+    target_compile_options(${target} PRIVATE -std=f2008 -Wall -Werror)
+    target_link_libraries(${target} PRIVATE elfric::c)
+    file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/${work})
+    add_test(NAME ${test}
+             COMMAND ${CMAKE_COMMAND} -DEXAMPLE=$<TARGET_FILE:${target}> -DREFERENCE=$<TARGET_FILE:${reference}>
+                     -DTOLERANCE=${tolerance} -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/${work}
+                     -P ${CMAKE_CURRENT_SOURCE_DIR}/compare_outputs.cmake)
+  endfunction()
+  elfric_fortran_example(elfric_example_fortran mindlin.f90 capi.example_fortran elfric_scene_fretting 1e-15)
+  # The two-component form: a circular orbit, twist, tilt and batch, against the C++ vector engine, to the bit.
   add_executable(elfric_vector_orbit vector_orbit.cpp)
   target_link_libraries(elfric_vector_orbit PRIVATE elfric::elfric)
   target_compile_options(elfric_vector_orbit PRIVATE ${ELFRIC_WARNINGS})
-  file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/example_fortran_orbit)
-  add_test(NAME capi.example_fortran_orbit
-           COMMAND ${CMAKE_COMMAND} -DEXAMPLE=$<TARGET_FILE:elfric_example_fortran_orbit>
-                   -DREFERENCE=$<TARGET_FILE:elfric_vector_orbit> -DTOLERANCE=0
-                   -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/example_fortran_orbit -P ${CMAKE_CURRENT_SOURCE_DIR}/compare_outputs.cmake)
+  elfric_fortran_example(elfric_example_fortran_orbit orbit.f90 capi.example_fortran_orbit elfric_vector_orbit 0)
 else()
   message(STATUS "examples/fortran skipped: no Fortran compiler (apt install gfortran)")
 endif()
