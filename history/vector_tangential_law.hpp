@@ -76,6 +76,20 @@ class vector_tangential_law {
       throw invalid_parameter("displacement control", "xi_y", xi1.y, "finite, and finitely far from the current xi");
     return advance(st, zeta1, xi1, in_contact_part(st, zeta1, xi1 - st.xi));
   }
+  /// Force control to (F_z1, F1): ζ1 = approach(F_z1), then the ξ1 at which the straight
+  /// segment ends with tangential force F1, in closed form (docs/vector.md, "Force control";
+  /// vector_force_control.hpp). Refused as tangential_law::step_force refuses, state unchanged:
+  /// invalid_parameter for a non-finite or negative F_z or a non-finite F, model_error for
+  /// |F1| >= f F_z1, F1 != 0 at F_z1 = 0 (apart), or a ξ1 beyond the range of double. Along x
+  /// or y (state and target collinear) it is the scalar step_force to the last bit.
+  template <class S>
+  vector_step_result step_force(vector_contact_state<S>& st, double normal_force, vec2 tangential_force) const
+    requires(Law::has_finite_approach);
+  /// Proportional loading dF = tanβ dF_z (tanβ ∈ R²) from the current state to F_z1.
+  template <class S>
+  vector_step_result step_proportional(vector_contact_state<S>& st, double normal_force, vec2 tan_beta) const
+    requires(Law::has_finite_approach);
+
   template <class S>
   [[nodiscard]] double normal_force(const vector_contact_state<S>& st) const noexcept {
     return scalar_.law_.force(st.lambda);
@@ -231,8 +245,27 @@ class vector_tangential_law {
     } else if (dxi.x != 0 || dxi.y != 0) {
       const double n = norm(dxi);
       d = {dxi.x / n, dxi.y / n};
+    } else if (!st.bands.empty()) {  // apart at fixed ξ: the springs leave sliding back along what they carry
+      d = separation_direction(st);
     }
     return d.x < 0 || (d.x == 0 && d.y < 0) ? -d : d;
+  }
+
+  /// The direction of the slip κ∫_0^λ w the memory carries (else of its top nonzero weight;
+  /// (1, 0) if none): exactly ±x or ±y when every weight is on that axis.
+  template <class S>
+  static vec2 separation_direction(const vector_contact_state<S>& st) noexcept {
+    vec2 carried = st.top_width * st.bands.back().weight, top{};
+    double upper = st.bands.back().level;
+    for (std::size_t j = st.bands.size(); j-- > 0;) {
+      const vec2 w = st.bands[j].weight;
+      if (j + 1 < st.bands.size()) carried += (upper - st.bands[j].level) * w, upper = st.bands[j].level;
+      if ((top.x == 0 && top.y == 0) && (w.x != 0 || w.y != 0)) top = w;
+    }
+    const vec2 v = carried.x != 0 || carried.y != 0 ? carried : top;
+    if (v.x == 0 && v.y == 0) return {1, 0};
+    const double n = norm(v);
+    return {v.x / n, v.y / n};
   }
 
   /// The memory seen along a unit direction d: scalar bands of weight w·d, read in place.
@@ -244,7 +277,7 @@ class vector_tangential_law {
     [[nodiscard]] std::size_t size() const noexcept { return bands->size(); }
     band operator[](std::size_t i) const noexcept {
       const vector_band& b = (*bands)[i];
-      return {b.level, dot(b.weight, d), 0, 0, 0};
+      return {b.level, dot(b.weight, d), b.force_span, dot(b.force_below, d), 0};
     }
   };
   template <class S>
@@ -255,6 +288,23 @@ class vector_tangential_law {
     view.bands = {&st.bands, d};
     return scalar_.segment_dissipation(view, lambda1, dot(dxi, d));
   }
+
+  // ---- force control (defined in vector_force_control.hpp) --------------------------------
+
+  /// (1, 0) or (0, 1) when the memory, F and the target all lie on that axis, else 0.
+  template <class S>
+  static vec2 collinear_axis(const vector_contact_state<S>& st, vec2 target) noexcept;
+  /// The Δξ of the segment to λ1 that ends with F = target (the scalar solve along a collinear
+  /// axis); reads the state only.
+  template <class S>
+  vec2 displacement_for_force(const vector_contact_state<S>& st, double lambda1, vec2 target, double normal_force,
+                              vec2 axis) const;
+  /// Walks bands [0, count) from `upper` (the first of the given extent and span), a width
+  /// `above` of force span `above_span` over it already on the cone, to the front at which
+  /// the memory ends with F = target; returns the slip R + κ∫w_old that puts it there.
+  template <class S>
+  vec2 slip_for_force(const S& bands, std::size_t count, double upper, double extent, double span, double above,
+                      double above_span, vec2 target, double normal_force) const;
 
   // ---- the segment ------------------------------------------------------------------------
 
@@ -436,6 +486,9 @@ class vector_contact {
   vector_contact(Law law, double friction_coefficient, double compliance_ratio)
       : engine_(std::move(law), friction_coefficient, compliance_ratio) {}
   vector_step_result step(double zeta1, vec2 xi1) { return engine_.step(state_, zeta1, xi1); }
+  vector_step_result step_force(double normal_force, vec2 tangential_force) {
+    return engine_.step_force(state_, normal_force, tangential_force);
+  }
   [[nodiscard]] const vector_contact_state<Storage>& state() const noexcept { return state_; }
   [[nodiscard]] vec2 tangential_force() const noexcept { return state_.tangential_force; }
   [[nodiscard]] double dissipation() const noexcept { return state_.dissipation; }
@@ -446,3 +499,6 @@ class vector_contact {
 };
 
 }  // namespace elfric
+
+// step_force and its solve, in their own header (which includes this one).
+#include <elfric/history/vector_force_control.hpp>

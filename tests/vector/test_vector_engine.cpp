@@ -267,3 +267,238 @@ TEST_CASE("Vector engine: refused input") {
   CHECK_THROWS_AS(vector.step(st, 0.5, {-1e308, 0}), invalid_parameter);  // Δξ overflows
   CHECK(std::memcmp(&before, &st, sizeof st) == 0);
 }
+
+// ---- force control (history/vector_force_control.hpp) -------------------------------------
+
+namespace {
+/// The scalar coincidence program (tests/engine/test_coincidence.cpp), (F_z/P0, F_x/(f P0)):
+/// a turning point at +0.5 reached three times, F_x = 0, repeated vertices (zero steps), F_z
+/// away and back to the same value, +0.5 again after a normal excursion; then apart and back.
+const std::vector<std::pair<double, double>> coincidence_forces = {
+    {1, 0},   {1, 0.5},   {1, -0.5}, {1, 0.5},  {1, 0.2},    {1, 0.5},  {1, 0.5},  {1, 0},
+    {1, 0},   {0.7, 0.3}, {1, 0.3},  {1, -0.5}, {1.3, -0.5}, {1, -0.5}, {1, 0.5},  {1, -0.5},
+    {0.7, 0}, {1, 0.5},   {0.7, 0},  {1, 0.5},  {1, 0.2},    {1, 0.5},  {0, 0},    {1, 0.4}};
+
+template <class L, class ScalarState, class VectorState>
+void collinear_force_run(const L& law, int axis) {
+  const tangential_law scalar(law, f, kappa);
+  const vector_tangential_law vector(law, f, kappa);
+  const double p0 = law.force(zeta_scale(law));
+  ScalarState sc;
+  VectorState ve;
+  std::vector<std::pair<double, double>> program = coincidence_forces;
+  program.push_back({1, 2});  // the sliding limit from inside: the largest double below fF_z
+  program.push_back({1, -2});
+  for (const auto& [fz_share, fx_share] : program) {
+    const double fz = fz_share * p0;
+    const double fx = std::abs(fx_share) == 2 ? std::copysign(std::nextafter(f * fz, 0.0), fx_share) : fx_share * f * fz;
+    INFO(law.name() << ", force control to (" << fz << ", " << fx << ") along " << (axis == 0 ? "x" : "y"));
+    const step_result rs = scalar.step_force(sc, fz, fx);
+    const vector_step_result rv = vector.step_force(ve, fz, axis == 0 ? vec2{fx, 0} : vec2{0, fx});
+    REQUIRE(rv.regime == rs.regime);
+    REQUIRE(along(ve.xi, axis) == sc.xi);
+    REQUIRE(across(ve.xi, axis) == 0);
+    require_same(sc, ve, axis);
+  }
+}
+
+/// The end force of every step of a random 2D displacement walk (ζ > 0, no gross slip), fed
+/// back as force control from the same start state: the worst |Δξ_force − Δξ_displacement|/δ
+/// and |F_force − F_displacement|/(fF_z) where |F| < (1 − 1e-4) fF_z, and the worst Δξ error
+/// nearer the limit (down to 1e-7 of it; there dξ/dF grows without bound).
+struct round_trip_errors {
+  double xi, force, xi_near_limit;
+};
+template <class L, class S>
+round_trip_errors round_trip(const L& law, std::uint64_t seed) {
+  const vector_tangential_law vector(law, f, kappa);
+  const double zeta_max = zeta_scale(law), delta = f * kappa * zeta_max;
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> zeta(0.05, 1.0), d(-0.4, 0.4), u(0, 1);
+  S st;
+  vec2 xi{};
+  double z = 0.5, worst_xi = 0, worst_f = 0, worst_near = 0;
+  for (int k = 0; k < 300; ++k) {
+    xi += delta * vec2{d(rng), d(rng)};
+    if (u(rng) < 0.6) z = zeta(rng);  // else a tangential step
+    S by_force = st;
+    const vector_step_result r = vector.step(st, z * zeta_max, xi);
+    const double fz = law.force(z * zeta_max);
+    if (r.regime == step_regime::gross_slip || !(norm(st.tangential_force) < (1 - 1e-7) * f * fz)) continue;
+    const vec2 xi0 = by_force.xi;
+    vector.step_force(by_force, fz, st.tangential_force);
+    INFO(law.name() << ", step " << k);
+    REQUIRE(std::abs(by_force.lambda - st.lambda) <= 1e-14 * st.lambda);  // approach(F_z(ζ)) is ζ to rounding
+    const double xi_error = norm((by_force.xi - xi0) - (st.xi - xi0)) / delta;
+    if (norm(st.tangential_force) < (1 - 1e-4) * f * fz) {
+      worst_xi = std::max(worst_xi, xi_error);
+      worst_f = std::max(worst_f, norm(by_force.tangential_force - st.tangential_force) / (f * fz));
+    } else {
+      worst_near = std::max(worst_near, xi_error);
+    }
+  }
+  return {worst_xi, worst_f, worst_near};
+}
+
+/// Force orbits F = f F_z(t) (a cos t, b sin t) with F_z(t) = P0 (1 + c sin 3t): three cycles
+/// of 64 vertices after a straight load; F reached to 1e-12 fF_z, |F| <= fF_z(1 + 1e-12), no
+/// step dissipates a negative amount.
+template <class L, class S>
+void force_orbit(const L& law, double a, double b, double c) {
+  const vector_tangential_law vector(law, f, kappa);
+  const double p0 = law.force(zeta_scale(law));
+  S st;
+  vector.step_force(st, p0, {});
+  for (int k = 0; k <= 3 * 64; ++k) {
+    const double t = 2 * M_PI * k / 64, fz = p0 * (1 + c * std::sin(3 * t));
+    const vec2 target = f * fz * vec2{a * std::cos(t), b * std::sin(t)};
+    const double d0 = st.dissipation;
+    vector.step_force(st, fz, target);
+    INFO(law.name() << ", orbit " << a << " x " << b << ", vertex " << k);
+    REQUIRE(norm(st.tangential_force - target) <= 1e-12 * f * fz);
+    REQUIRE(norm(st.tangential_force) <= f * fz * (1 + 1e-12));
+    REQUIRE(st.dissipation >= d0);
+  }
+}
+}  // namespace
+
+TEMPLATE_LIST_TEST_CASE("Vector force: collinear", "[vector][force]", test::all_laws) {
+  // Force control with every force along x (or along y) is the scalar step_force to the last
+  // bit on the scalar coincidence program (a turning point reached exactly three times, F_z
+  // back to the same value, zero steps, F = 0, apart at F_z = 0 and back, the sliding limit
+  // from inside): regime, ξ, λ, F, every band and the dissipation, for every law with a
+  // finite approach, dynamic storage and 4 fixed bands (merging).
+  using L = TestType;
+  if constexpr (L::has_finite_approach) {
+    for (const L& law : test::law_samples<L>::make()) {
+      collinear_force_run<L, dynamic_state, dynamic_vector_state>(law, 0);
+      collinear_force_run<L, fixed_state<4>, fixed_vector_state<4>>(law, 0);
+      collinear_force_run<L, dynamic_state, dynamic_vector_state>(law, 1);
+      collinear_force_run<L, fixed_state<4>, fixed_vector_state<4>>(law, 1);
+    }
+  }
+}
+
+TEMPLATE_LIST_TEST_CASE("Vector force: round trip", "[vector][force]", test::all_laws) {
+  // The end force of each step of a random 2D displacement walk, fed back as force control
+  // from the same start, gives that step's Δξ to 1e-12 δ and its force to 1e-12 fF_z where
+  // |F| < (1 − 1e-4) fF_z; within 1e-4 of sliding (down to 1e-7) Δξ to 1e-10 δ: there dξ/dF
+  // grows without bound (the front nears ζ = 0) and the force's rounding is amplified.
+  using L = TestType;
+  if constexpr (L::has_finite_approach) {
+    for (const L& law : test::law_samples<L>::make()) {
+      for (std::uint64_t seed : {3u, 4u}) {
+        for (const round_trip_errors& e : {round_trip<L, dynamic_vector_state>(law, seed),
+                                           round_trip<L, fixed_vector_state<16>>(law, seed)}) {
+          INFO(law.name() << ", seed " << seed << ": xi " << e.xi << ", F " << e.force << ", xi near the limit "
+                          << e.xi_near_limit);
+          CHECK(e.xi <= 1e-12);
+          CHECK(e.force <= 1e-12);
+          CHECK(e.xi_near_limit <= 1e-10);
+        }
+      }
+    }
+  }
+}
+
+TEMPLATE_LIST_TEST_CASE("Vector force: orbits", "[vector][force]", test::all_laws) {
+  // Circular and elliptic force orbits inside the cone (radius 0.3 and 0.9 of fF_z, ellipse
+  // 0.8 × 0.3 with F_z varying by ±20 %): the target reached, Coulomb, no negative step
+  // dissipation, dynamic storage and 6 fixed bands.
+  using L = TestType;
+  if constexpr (L::has_finite_approach) {
+    for (const L& law : test::law_samples<L>::make()) {
+      force_orbit<L, dynamic_vector_state>(law, 0.3, 0.3, 0);
+      force_orbit<L, dynamic_vector_state>(law, 0.9, 0.9, 0);
+      force_orbit<L, dynamic_vector_state>(law, 0.8, 0.3, 0.2);
+      force_orbit<L, fixed_vector_state<6>>(law, 0.9, 0.9, 0);
+      force_orbit<L, fixed_vector_state<6>>(law, 0.8, 0.3, 0.2);
+    }
+  }
+}
+
+TEST_CASE("Vector force: Walton loops") {
+  // After rotating slip, a closed force loop inside Walton's no-slip regime — F_z up with
+  // |dF| <= 0.8 f dF_z along a curve, then back down the same force vertices — returns the
+  // start ξ to 1e-14 δ and the start force to 1e-15 fF_z, and dissipates nothing.
+  const hertz_law law(1.0, 1.0);
+  const vector_tangential_law vector(law, f, kappa);
+  const double delta = f * kappa, p0 = law.force(0.6);
+  for (int storage = 0; storage < 2; ++storage) {
+    dynamic_vector_state dynamic;
+    fixed_vector_state<16> fixed;
+    const auto run = [&](auto& st) {
+      vector.step_force(st, p0, {});
+      vector.step_force(st, p0, {0.5 * f * p0, 0});
+      vector.step_force(st, p0, {0.4 * f * p0, 0.6 * f * p0});
+      vector.step_force(st, p0, {-0.1 * f * p0, 0.3 * f * p0});
+      const vec2 start = st.tangential_force, x0 = st.xi;
+      const double d0 = st.dissipation;
+      std::vector<std::pair<double, vec2>> up{{p0, start}};
+      vec2 force = start;
+      for (int k = 1; k <= 10; ++k) {
+        const double fz = law.force(0.6 + 0.03 * k);
+        force += 0.8 * f * (fz - up.back().first) * vec2{std::cos(0.5 * k), std::sin(0.5 * k)};
+        up.push_back({fz, force});
+      }
+      for (std::size_t k = 1; k < up.size(); ++k)
+        REQUIRE(vector.step_force(st, up[k].first, up[k].second).regime == step_regime::stuck);
+      for (std::size_t k = up.size() - 1; k-- > 0;) vector.step_force(st, up[k].first, up[k].second);
+      INFO("force error " << norm(st.tangential_force - start) / (f * p0) << " fFz");
+      CHECK(norm(st.tangential_force - start) <= 1e-15 * f * p0);
+      CHECK(norm(st.xi - x0) <= 1e-14 * delta);
+      CHECK(st.dissipation == d0);
+    };
+    if (storage == 0) run(dynamic);
+    else run(fixed);
+  }
+}
+
+TEST_CASE("Vector force: refused input") {
+  // Non-finite or negative F_z and non-finite F are invalid_parameter; |F| >= fF_z, F != 0
+  // at F_z = 0 and a ξ beyond the range of double are model_error; each leaves the state
+  // unchanged byte for byte.
+  const hertz_law law(1.0, 1.0);
+  const vector_tangential_law vector(law, f, kappa);
+  fixed_vector_state<8> st;
+  vector.step(st, 0.5, {0.01, 0.02});
+  vector.step(st, 0.4, {-0.02, 0.03});
+  const double p = law.force(0.4), nan = std::numeric_limits<double>::quiet_NaN(),
+               inf = std::numeric_limits<double>::infinity();
+  const auto before = st;
+  CHECK_THROWS_AS(vector.step_force(st, nan, {0, 0}), invalid_parameter);
+  CHECK_THROWS_AS(vector.step_force(st, inf, {0, 0}), invalid_parameter);
+  CHECK_THROWS_AS(vector.step_force(st, -1.0, {0, 0}), invalid_parameter);
+  CHECK_THROWS_AS(vector.step_force(st, p, {nan, 0}), invalid_parameter);
+  CHECK_THROWS_AS(vector.step_force(st, p, {0, -inf}), invalid_parameter);
+  CHECK_THROWS_AS(vector.step_force(st, p, {0.6 * f * p, 0.8 * f * p}), model_error);  // |F| = fF_z
+  CHECK_THROWS_AS(vector.step_force(st, p, {0.7 * f * p, 0.8 * f * p}), model_error);
+  CHECK_THROWS_AS(vector.step_force(st, 0.0, {0, 1e-300}), model_error);  // apart
+  CHECK_THROWS_AS(vector.step_proportional(st, 2 * p, {f, 0.6}), model_error);  // ends outside the cone
+  CHECK(std::memcmp(&before, &st, sizeof st) == 0);
+  // from far apart (ζ0 = -1e308) the segment's Δξ exceeds any double
+  vector.step(st, -1e308, {0, 0});
+  const auto apart = st;
+  CHECK_THROWS_AS(vector.step_force(st, p, {0.1 * f * p, 0.1 * f * p}), model_error);
+  CHECK(std::memcmp(&apart, &st, sizeof st) == 0);
+  try {
+    vector.step_force(st, p, {f * p, 0.5 * f * p});
+  } catch (const model_error& e) {
+    CHECK_THAT(e.what(), Catch::Contains("the contact slides"));
+  }
+}
+
+TEST_CASE("Vector force: proportional") {
+  // step_proportional(F_z1, tanβ) is step_force to F + tanβ (F_z1 − F_z): with |tanβ| < f on
+  // a rising load from a virgin state nothing slips (Mindlin–Deresiewicz' proportional loading).
+  const hertz_law law(1.0, 1.0);
+  const vector_tangential_law vector(law, f, kappa);
+  dynamic_vector_state st;
+  const vec2 tan_beta{0.6 * f, -0.5 * f};
+  for (int k = 1; k <= 10; ++k) {
+    const double fz = law.force(0.1 * k);
+    CHECK(vector.step_proportional(st, fz, tan_beta).regime == step_regime::stuck);
+    CHECK(norm(st.tangential_force - fz * tan_beta) <= 1e-15 * f * fz);
+  }
+  CHECK(st.dissipation == 0);
+}
