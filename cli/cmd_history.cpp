@@ -167,7 +167,9 @@ void add_history_command(CLI::App& root, command& selected) {
                   "Output CSV: zeta,xi,Fz,Fx,c_over_a,dissipation,bands,regime,error_bound, one row per vertex\n"
                   "(N per path row with --substeps N);\n"
                   "c_over_a = stick radius / contact radius (1 fully stuck, 0 gross slip), dissipation cumulative, bands = memory depth,\n"
-                  "error_bound = bound on |Fx - exact| from merging (0 in the exact mode).\n") +
+                  "error_bound = bound on |Fx - exact| from merging (0 in the exact mode).\n"
+                  "Two-component paths (columns zeta,xi_x,xi_y, or Fz,Fx,Fy with --control force and --bands):\n"
+                  "output zeta,xi_x,xi_y,Fz,Fx,Fy,dissipation, one row per vertex (docs/vector.md).\n") +
           units_note);
   add_path_options(*sub, *opts, "also render the hysteresis loop Fx(xi) to FILE.svg or FILE.png (gnuplot)");
   sub->add_option("--merge-tolerance", opts->merge_tolerance, "merge bands whose weights differ by <= delta*f")
@@ -198,7 +200,8 @@ void add_history_command(CLI::App& root, command& selected) {
       ->capture_default_str();
   sub->add_flag("--bands", opts->vector.bands,
                 "two-component paths: the fast vector band engine (exact on collinear and no-slip paths, a model\n"
-                "with large errors when the load turns: docs/vector.md) instead of the spring bed");
+                "with large errors when the load turns: docs/vector.md) instead of the spring bed; the one\n"
+                "two-component model that takes --control force (columns Fz,Fx,Fy)");
   sub->footer(law_list_help());
   sub->callback([opts, &selected] { selected = [opts] { return run_guarded([&] { return run_history(*opts); }); }; });
 }

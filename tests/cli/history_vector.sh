@@ -110,6 +110,70 @@ for a, b in zip(two, one):
     assert a["Fx"] == b["Fx"] and a["dissipation"] == b["dissipation"], (a, b)
 PY
 
+# Force control (--control force, columns Fz,Fx,Fy, --bands): a circular force orbit of radius
+# 0.5 fFz at Fz = Fz(0.01), two cycles of 32 vertices. Every row ends on its force (1e-12 fFz),
+# Coulomb, dissipation never decreasing; fed back as a displacement path (its zeta,xi_x,xi_y
+# columns) the same forces to 1e-10 fFz; on a collinear force path the scalar --control force
+# digits (xi, Fx, dissipation).
+python3 - "$work/forces.csv" "$work/fline2.csv" "$work/fline1.csv" <<'PY'
+import math, sys
+fz = 4 / 3 * 0.01 ** 1.5  # Hertz, E* = 1, R = 1
+with open(sys.argv[1], "w") as out:
+    out.write("# a circular force orbit\nFz,Fx,Fy\n")
+    out.write(f"{fz!r},0,0\n{fz!r},{0.15 * fz!r},0\n")
+    for k in range(1, 65):
+        t = 2 * math.pi * k / 32
+        out.write(f"{fz!r},{0.15 * fz * math.cos(t)!r},{0.15 * fz * math.sin(t)!r}\n")
+rows = [(1, 0.3), (1, 0.7), (0.8, -0.2), (1, -0.6), (1, 0.45), (0.7, 0.1), (0, 0), (0.9, 0.2), (1, 0.7)]
+with open(sys.argv[2], "w") as two, open(sys.argv[3], "w") as one:
+    two.write("Fz,Fx,Fy\n")
+    one.write("Fz,Fx\n")
+    for z, x in rows:
+        two.write(f"{z * fz!r},{x * 0.3 * z * fz!r},0\n")
+        one.write(f"{z * fz!r},{x * 0.3 * z * fz!r}\n")
+PY
+"$elfric" history "${law[@]}" --path "$work/forces.csv" --control force --bands > "$work/forces.out" || fail "force orbit"
+head -1 "$work/forces.out" | grep -qx "zeta,xi_x,xi_y,Fz,Fx,Fy,dissipation" || fail "force header"
+[ "$(wc -l < "$work/forces.out")" -eq 67 ] || fail "force rows: $(wc -l < "$work/forces.out")"
+python3 - "$work/forces.out" "$work/forces.csv" "$work/replay.csv" <<'PY' || fail "the force orbit's numbers"
+import csv, math, sys
+out = list(csv.DictReader(open(sys.argv[1])))
+asked = list(csv.DictReader(line for line in open(sys.argv[2]) if not line.startswith("#")))
+unit = 0.3 * float(asked[0]["Fz"])
+last = 0
+for r, a in zip(out, asked):
+    fz, fx, fy, d = (float(r[k]) for k in ("Fz", "Fx", "Fy", "dissipation"))
+    assert math.hypot(fx - float(a["Fx"]), fy - float(a["Fy"])) <= 1e-12 * unit, (r, a)
+    assert abs(fz - float(a["Fz"])) <= 1e-12 * fz, (r, a)
+    assert math.hypot(fx, fy) <= 0.3 * fz * (1 + 1e-12), r
+    assert d >= last, r
+    last = d
+with open(sys.argv[3], "w") as replay:
+    replay.write("zeta,xi_x,xi_y\n")
+    for r in out:
+        replay.write(f"{r['zeta']},{r['xi_x']},{r['xi_y']}\n")
+PY
+"$elfric" history "${law[@]}" --path "$work/replay.csv" --bands > "$work/replay.out" || fail "the orbit replayed"
+python3 - "$work/replay.out" "$work/forces.out" <<'PY' || fail "the force orbit replayed under displacement control"
+import csv, math, sys
+replay = list(csv.DictReader(open(sys.argv[1])))
+forces = list(csv.DictReader(open(sys.argv[2])))
+unit = 0.3 * float(forces[0]["Fz"])
+for a, b in zip(replay, forces):
+    assert math.hypot(float(a["Fx"]) - float(b["Fx"]), float(a["Fy"]) - float(b["Fy"])) <= 1e-10 * unit, (a, b)
+PY
+"$elfric" history "${law[@]}" --path "$work/fline2.csv" --control force --bands > "$work/fline2.out" || fail "force line"
+"$elfric" history "${law[@]}" --path "$work/fline1.csv" --control force > "$work/fline1.out" || fail "scalar force line"
+python3 - "$work/fline2.out" "$work/fline1.out" <<'PY' || fail "collinear force control against the scalar engine"
+import csv, sys
+two = list(csv.DictReader(open(sys.argv[1])))
+one = list(csv.DictReader(open(sys.argv[2])))
+assert len(two) == len(one) == 9
+for a, b in zip(two, one):
+    assert a["xi_x"] == b["xi"] and a["Fx"] == b["Fx"] and a["dissipation"] == b["dissipation"], (a, b)
+    assert float(a["Fy"]) == 0 and float(a["xi_y"]) == 0, a
+PY
+
 expect_error() {  # name, message fragment, args...
   local name="$1" message="$2"
   shift 2
@@ -129,4 +193,15 @@ expect_error capacity_bed "only the band engine" --path "$work/orbit.csv" --capa
 expect_error capacity_bands "must be 16 or 64" --path "$work/orbit.csv" --bands --capacity 8
 printf 'zeta,xi_x\n0.01,0\n' > "$work/missing.csv"
 expect_error missing_column "must name the columns zeta, xi_x and xi_y" --path "$work/missing.csv"
+expect_error force_bed "only the band engine (--bands) takes force control" --path "$work/forces.csv" --control force
+expect_error force_reference "takes displacement control only; use --bands" --path "$work/forces.csv" --control force \
+  --reference
+printf 'Fz,Fy\n0.001,0\n' > "$work/fmissing.csv"
+expect_error force_missing_column "must name the columns Fz, Fx and Fy" --path "$work/fmissing.csv" --control force --bands
+# a row outside the cone (line 4: |F| = 5e-4 >= f Fz = 3e-4): exit 2, the file, line and value
+# on stderr, no output and no plot
+printf 'Fz,Fx,Fy\n0.001,0,0\n0.001,0.0001,0.0001\n0.001,0.0003,0.0004\n0.001,0,0\n' > "$work/cone.csv"
+expect_error force_cone "$work/cone.csv:4: force control: |F| = 0.0005 >= f\*Fz = 0.0003" --path "$work/cone.csv" \
+  --control force --bands --plot "$work/cone.png"
+[ ! -e "$work/cone.png" ] || fail "force_cone: plot written"
 echo "history_vector: ok"
