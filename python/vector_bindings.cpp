@@ -95,18 +95,28 @@ struct py_vector_contact {
   }
 };
 
-/// Steps along the vertices (zeta[i], xi[i, :]); the outputs per vertex as a dict of ndarrays.
-py::dict run_vector_path(py_vector_contact& c, const array& zeta, const array& xi) {
+/// Steps along the vertices (zeta[i], xi[i, :]), or under force control (Fz[i], F[i, :]); the
+/// outputs per vertex as a dict of ndarrays. A refused force step names its index.
+py::dict run_vector_path(py_vector_contact& c, const array& zeta, const array& xi, bool force_control = false) {
   if (zeta.ndim() != 1 || xi.ndim() != 2 || xi.shape(1) != 2 || xi.shape(0) != zeta.shape(0))
-    throw std::invalid_argument(fmt::format("zeta must be a 1-D array of n values and xi an n x 2 array (got {} values "
-                                            "and shape {}-D)", zeta.size(), xi.ndim()));
+    throw std::invalid_argument(fmt::format("{} must be a 1-D array of n values and {} an n x 2 array (got {} values "
+                                            "and shape {}-D)", force_control ? "Fz" : "zeta", force_control ? "F" : "xi", zeta.size(),
+                                            xi.ndim()));
   const py::ssize_t n = zeta.shape(0);
   array zeta_out(n), fz(n), dissipation(n), bands(n), xi_out({n, py::ssize_t{2}}), force({n, py::ssize_t{2}});
   const double *z = zeta.data(), *x = xi.data();
   c.with([&](const auto& e, auto& st) {
     if constexpr (two_components_ok<decltype(e)>) {
       for (py::ssize_t i = 0; i < n; ++i) {
-        e.step(st, z[i], vec2{x[2 * i], x[2 * i + 1]});
+        if (!force_control) {
+          e.step(st, z[i], vec2{x[2 * i], x[2 * i + 1]});
+        } else {
+          try {
+            e.step_force(st, z[i], vec2{x[2 * i], x[2 * i + 1]});
+          } catch (const model_error& err) {
+            throw model_error(fmt::format("step {}: {}", i, err.what()));
+          }
+        }
         zeta_out.mutable_data()[i] = st.lambda;
         fz.mutable_data()[i] = e.normal_force(st);
         dissipation.mutable_data()[i] = st.dissipation;
@@ -146,7 +156,13 @@ void add_vector_bindings(py::module_& m) {
            }, py::arg("zeta"), py::arg("xi"),
            "Displacement control along the vertices (zeta[i], xi[i, :]) from a virgin contact, looping in C++.\n"
            "xi: an n x 2 array. Returns a dict of ndarrays per vertex: zeta, xi (n x 2), Fz, F (n x 2),\n"
-           "dissipation, bands.");
+           "dissipation, bands.")
+      .def("run_force", [](const std::shared_ptr<py_vector_engine>& e, const array& fz, const array& force) {
+             py_vector_contact c{e, virgin_vector_state(e->capacity)};
+             return run_vector_path(c, fz, force, true);
+           }, py::arg("Fz"), py::arg("F"),
+           "Force control along (Fz[i], F[i, :]) from a virgin contact (F: n x 2); ModelError naming the step\n"
+           "when |F| >= f Fz. The same dict as run().");
 
   py::class_<py_vector_contact>(m, "VectorContact",
                                 "The state of one contact of a VectorTangentialLaw (made by VectorTangentialLaw.contact()).")
@@ -159,7 +175,20 @@ void add_vector_bindings(py::module_& m) {
            }, py::arg("zeta"), py::arg("xi"),
            "The straight segment to (zeta, xi = (xi_x, xi_y)); returns F = (Fx, Fy). ValueError for non-finite\n"
            "input (the state is then unchanged).")
-      .def("run", &run_vector_path, py::arg("zeta"), py::arg("xi"), "As VectorTangentialLaw.run, from this state on.")
+      .def("step_force", [](py_vector_contact& c, double fz, double fx, double fy) {
+             c.with([&](const auto& e, auto& st) {
+               if constexpr (two_components_ok<decltype(e)>) e.step_force(st, fz, vec2{fx, fy});
+             });
+             return tuple_of(c.read([](const auto& st) { return st.tangential_force; }));
+           }, py::arg("Fz"), py::arg("Fx"), py::arg("Fy"),
+           "Force control to (Fz, F = (Fx, Fy)): the straight segment whose end force is F (docs/vector.md,\n"
+           "'Force control'); returns F. ModelError at or beyond sliding (|F| >= f Fz) or F != 0 at Fz = 0,\n"
+           "ValueError for non-finite or negative input; the state is then unchanged.")
+      .def("run", [](py_vector_contact& c, const array& zeta, const array& xi) { return run_vector_path(c, zeta, xi); },
+           py::arg("zeta"), py::arg("xi"), "As VectorTangentialLaw.run, from this state on.")
+      .def("run_force", [](py_vector_contact& c, const array& fz, const array& force) {
+             return run_vector_path(c, fz, force, true);
+           }, py::arg("Fz"), py::arg("F"), "As VectorTangentialLaw.run_force, from this state on.")
       .def("twist", [](py_vector_contact& c, double angle) {
              c.with([&](const auto&, auto& st) { twist_memory(st, angle); });
            }, py::arg("angle"),

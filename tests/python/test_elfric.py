@@ -301,3 +301,43 @@ def test_vector_contact():
 
 def law_kappa(law):
     return elfric.TangentialLaw(law, 0.3).kappa
+
+
+def test_vector_force_control():
+    """Two components under force control: along x the scalar step_force's digits; a circular
+    force orbit reaches each F to 1e-12 fFz with Coulomb and D >= 0, and the displacement path
+    it produces gives the same forces back; refusals raise with the state unchanged."""
+    law = elfric.Hertz(R=0.005, pair=STEEL)
+    f, z0 = 0.3, 1e-6
+    p0 = elfric.TangentialLaw(law, f).contact().step(z0, 0.0).Fz
+    fz = p0 * np.array([1, 1, 1, 0.7, 1, 1.2, 1, 0, 1])
+    fx = f * fz * np.array([0, 0.5, -0.5, 0.3, 0.5, -0.2, 0.5, 0, 0.4])
+    for capacity in (None, 16):
+        scalar = elfric.TangentialLaw(law, f, capacity=capacity).run_force(fz, fx)
+        vector = elfric.VectorTangentialLaw(law, f, capacity=capacity).run_force(fz, np.column_stack([fx, 0 * fx]))
+        assert np.array_equal(vector["F"][:, 0], scalar["Fx"]) and not vector["F"][:, 1].any()
+        assert np.array_equal(vector["xi"][:, 0], scalar["xi"])
+        assert np.array_equal(vector["dissipation"], scalar["dissipation"])
+    t = np.linspace(0, 4 * np.pi, 129)
+    forces = 0.6 * f * p0 * np.column_stack([np.cos(t), np.sin(t)])
+    vl = elfric.VectorTangentialLaw(law, f)
+    out = vl.run_force(np.full(t.size, p0), forces)
+    assert (np.hypot(*(out["F"] - forces).T) <= 1e-12 * f * p0).all()
+    assert (np.hypot(out["F"][:, 0], out["F"][:, 1]) <= f * out["Fz"] * (1 + 1e-12)).all()
+    assert (np.diff(out["dissipation"]) >= 0).all()
+    back = vl.run(out["zeta"], out["xi"])
+    assert (np.hypot(*(back["F"] - forces).T) <= 1e-10 * f * p0).all()
+    c = vl.contact()
+    assert c.step_force(p0, 0.2 * f * p0, -0.1 * f * p0) == c.F
+    before = (c.F, c.xi, c.zeta, c.dissipation)
+    with pytest.raises(elfric.ModelError, match="the contact slides"):
+        c.step_force(p0, 0.6 * f * p0, 0.8 * f * p0)
+    with pytest.raises(elfric.ModelError, match="the bodies are apart"):
+        c.step_force(0.0, 0.0, 1e-9)
+    with pytest.raises(ValueError, match="Fy"):
+        c.step_force(p0, 0.0, math.nan)
+    with pytest.raises(ValueError, match="Fz"):
+        c.step_force(-p0, 0.0, 0.0)
+    assert (c.F, c.xi, c.zeta, c.dissipation) == before
+    with pytest.raises(elfric.ModelError, match="step 1"):
+        vl.run_force(np.array([p0, p0]), np.array([[0.0, 0.0], [f * p0, 0.0]]))
