@@ -502,3 +502,47 @@ TEST_CASE("Vector force: proportional") {
   }
   CHECK(st.dissipation == 0);
 }
+
+TEST_CASE("Vector force: not monotone") {
+  // Δξ ↦ F at a step's end is one-to-one (the round trip above) but not monotone: from the
+  // states of a random 2D walk (Hertz, 40 pairs of nearby Δξ at each), the least of
+  // (F_a − F_b)·(Δξ_a − Δξ_b) / ((fF_z/δ) |Δξ_a − Δξ_b|²/δ) is >= 0 while both forces stay
+  // below 0.5 fF_z, but below −0.1 below 0.9 fF_z and below −10 near sliding (docs/vector.md,
+  // "Force control": −0.12 and −19 measured).
+  const hertz_law law(1.0, 1.0);
+  const vector_tangential_law vector(law, f, kappa);
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> zeta(0.2, 1.0), d(-0.6, 0.6), u(0, 1);
+  const double delta = f * kappa;
+  dynamic_vector_state st;
+  vec2 xi{};
+  double least_05 = 0, least_09 = 0, least = 0;
+  int states = 0;
+  for (int k = 0; k < 3000; ++k) {
+    xi += delta * vec2{d(rng), d(rng)};
+    const double z = u(rng) < 0.6 ? zeta(rng) : st.lambda > 0 ? st.lambda : 0.5;
+    const dynamic_vector_state start = st;
+    const auto r = vector.step(st, z, xi);
+    const double fz = law.force(z);
+    if (r.regime == step_regime::gross_slip || norm(st.tangential_force) > (1 - 1e-9) * f * fz) continue;
+    ++states;
+    for (int m = 0; m < 40; ++m) {
+      const double scale = std::pow(10.0, -3 * u(rng));
+      const vec2 a = start.xi + scale * delta * vec2{d(rng), d(rng)};
+      const vec2 b = a + 0.1 * scale * delta * vec2{d(rng), d(rng)};
+      auto sa = start, sb = start;
+      vector.step(sa, z, a);
+      vector.step(sb, z, b);
+      const double gap = norm(a - b) / delta;
+      const double product = dot(sa.tangential_force - sb.tangential_force, a - b) / (f * fz * delta) / (gap * gap);
+      const double reach = std::max(norm(sa.tangential_force), norm(sb.tangential_force)) / (f * fz);
+      if (reach <= 0.5) least_05 = std::min(least_05, product);
+      if (reach <= 0.9) least_09 = std::min(least_09, product);
+      least = std::min(least, product);
+    }
+  }
+  INFO(states << " states; least " << least_05 << " below 0.5 fFz, " << least_09 << " below 0.9, " << least);
+  CHECK(least_05 >= 0);
+  CHECK(least_09 < -0.1);
+  CHECK(least < -10);
+}
