@@ -310,12 +310,12 @@ int main(int argc, char** argv) {
     suite b(cfg, s);
     register_methods(b, s);
     register_length_scaling(b, s);
-    vector_section vec(cfg.length, cfg.variants, cfg.contacts, cfg.state_budget, cfg.min_time, s.law, s.f, s.kappa,
-                       s.scale());
-    if (!opt.profile.empty()) {
+    if (!opt.profile.empty()) {  // one scalar benchmark under valgrind: nothing else is set up
       if (!b.profile(opt.profile, opt.profile_steps)) usage_error(fmt::format("--profile = {}: no such benchmark", opt.profile));
       return 0;
     }
+    vector_section vec(cfg.length, cfg.variants, cfg.contacts, cfg.state_budget, cfg.min_time, s.law, s.f, s.kappa,
+                       s.scale());
     const double load_before = load_average();
     b.run_accuracy();
     int bargc = static_cast<int>(opt.passthrough.size());
