@@ -34,7 +34,8 @@ typedef enum elfric_status {
   ELFRIC_MODEL_ERROR = 2,      /* the model cannot answer: force control at or beyond sliding */
   ELFRIC_BAD_STATE = 3,        /* not a state of this engine: uninitialised, other layout, other engine */
   ELFRIC_UNSUPPORTED = 4,      /* displacement control for a law without a finite approach; the vector form
-                                  for a law that is not 3D with a finite approach, or a merging engine */
+                                  for a law that is not 3D with a finite approach, or a merging or
+                                  force-relative engine */
   ELFRIC_OUT_OF_MEMORY = 5,
   ELFRIC_INTERNAL_ERROR = 6
 } elfric_status;
@@ -95,14 +96,24 @@ ELFRIC_API int elfric_law_approach(const elfric_law* law, double fz, double* lam
 ELFRIC_API int elfric_law_force_difference(const elfric_law* law, double lambda1, double lambda0, double* difference);
 
 /* ---- the tangential law with memory ---- */
+/* Which pair a full fixed-capacity block merges (docs/history.md, "Accuracy against speed: merging"). */
+typedef enum elfric_merge_rule {
+  ELFRIC_MERGE_LEAST_BOUND = 0,   /* the least bound on the change of F_x, during the step (the default) */
+  ELFRIC_MERGE_FORCE_RELATIVE = 1 /* the least error relative to the force at the pair's level, when a step
+                                     starts: for impacts (error small against the current f Fz) */
+} elfric_merge_rule;
+
 typedef struct elfric_engine_options {
   double merge_tolerance; /* merge bands whose weights differ by <= tol*f (0: never) */
   int track_dissipation;  /* nonzero: exact dissipation per step (about 2x a step's cost) */
+  int full_stack_merge;   /* an elfric_merge_rule: ELFRIC_MERGE_LEAST_BOUND (default) or ELFRIC_MERGE_FORCE_RELATIVE */
 } elfric_engine_options;
-ELFRIC_API void elfric_engine_options_default(elfric_engine_options* options); /* {0, 1} */
+/* {0, 1, ELFRIC_MERGE_LEAST_BOUND}: fill a struct with this, then set the fields you need. */
+ELFRIC_API void elfric_engine_options_default(elfric_engine_options* options);
 
 /* f >= 0 the Coulomb coefficient, kappa > 0 the compliance ratio (elfric_pair_get's, or the
- * local law's kz/kx); options NULL for the defaults. The engine copies the law. */
+ * local law's kz/kx); options NULL for the defaults (a full_stack_merge other than the two
+ * rules: ELFRIC_INVALID_ARGUMENT). The engine copies the law. */
 ELFRIC_API int elfric_engine_create(const elfric_law* law, double f, double kappa, const elfric_engine_options* options,
                          elfric_engine** out);
 ELFRIC_API void elfric_engine_destroy(elfric_engine* engine);
@@ -117,7 +128,8 @@ ELFRIC_API size_t elfric_state_size(const elfric_engine* engine, int capacity);
 /* A virgin contact (lambda = 0, xi = 0, no memory); size: the bytes available at state. */
 ELFRIC_API int elfric_state_init(const elfric_engine* engine, int capacity, void* state, size_t size);
 /* ELFRIC_OK when state is a valid block of this engine's configuration (same law,
- * parameters, f, kappa, options: a restart file written by another process is accepted). */
+ * parameters, f, kappa, options, merge rule included: a restart file written by another
+ * process is accepted). */
 ELFRIC_API int elfric_state_check(const elfric_engine* engine, const void* state);
 
 typedef struct elfric_step_result {
@@ -165,7 +177,8 @@ ELFRIC_API int elfric_step_batch(const elfric_engine* engine, int control, size_
 /* ---- two tangential components: xi and F_t in R^2 (docs/c_api.md, "Two tangential components") ----
  * The same engine handle, its two-component form: for axisymmetric (3D) laws with a finite
  * approach (else ELFRIC_UNSUPPORTED, naming the law) and an engine made with merge_tolerance = 0
- * (the vector engine has none: else ELFRIC_UNSUPPORTED). Displacement control only.
+ * and full_stack_merge = ELFRIC_MERGE_LEAST_BOUND (the vector engine has neither: else
+ * ELFRIC_UNSUPPORTED). Displacement control only.
  * Vector blocks are their own kind: a scalar block given to these functions, or a vector block
  * to the scalar ones, is ELFRIC_BAD_STATE. Same capacities (4, 8, 16, 32, 64), same alignment. */
 ELFRIC_API size_t elfric_vector_state_size(const elfric_engine* engine, int capacity); /* 0 on failure */

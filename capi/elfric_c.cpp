@@ -40,6 +40,17 @@ std::uint64_t fnv1a(std::string_view text) {
   return h;
 }
 
+/// elfric_engine_options::full_stack_merge as the library's rule; any other value is refused by name.
+merge_rule merge_rule_of(int value) {
+  switch (value) {
+    case ELFRIC_MERGE_LEAST_BOUND: return merge_rule::least_bound;
+    case ELFRIC_MERGE_FORCE_RELATIVE: return merge_rule::force_relative;
+    default:
+      throw std::invalid_argument(fmt::format(
+          "full_stack_merge = {} must be ELFRIC_MERGE_LEAST_BOUND (0) or ELFRIC_MERGE_FORCE_RELATIVE (1)", value));
+  }
+}
+
 template <class Pair>
 int make_pair_handle(elfric_pair** out, Pair make) {
   return guarded([&] {
@@ -172,7 +183,7 @@ int elfric_law_force_difference(const elfric_law* law, double lambda1, double la
 }
 
 void elfric_engine_options_default(elfric_engine_options* options) {
-  if (options) *options = {0.0, 1};
+  if (options) *options = {0.0, 1, ELFRIC_MERGE_LEAST_BOUND};
 }
 
 int elfric_engine_create(const elfric_law* law, double f, double kappa, const elfric_engine_options* options,
@@ -180,15 +191,20 @@ int elfric_engine_create(const elfric_law* law, double f, double kappa, const el
   return guarded([&] {
     elfric_engine*& slot = need(out, "out");
     const auto& l = need(law, "law");
-    elfric_engine_options o{0.0, 1};
+    elfric_engine_options o;
+    elfric_engine_options_default(&o);
     if (options) o = *options;
-    any_engine engine = make_engine(l.law, f, kappa, history_options{o.merge_tolerance, o.track_dissipation != 0});
-    const std::string config = fmt::format("{}|f={}|kappa={}|delta={}|track={}", l.description, f, kappa,
-                                           o.merge_tolerance, o.track_dissipation != 0);
+    const merge_rule rule = merge_rule_of(o.full_stack_merge);
+    any_engine engine =
+        make_engine(l.law, f, kappa, history_options{o.merge_tolerance, o.track_dissipation != 0, rule});
+    // The rule joins the tag only when it is not the default, so blocks written before it existed stay valid.
+    const std::string config =
+        fmt::format("{}|f={}|kappa={}|delta={}|track={}{}", l.description, f, kappa, o.merge_tolerance,
+                    o.track_dissipation != 0, rule == merge_rule::force_relative ? "|merge=force_relative" : "");
     // The two-component form is made here, once, so that the handle stays immutable (shared by threads).
     std::optional<any_vector_engine> vector = make_vector_engine(l.law, f, kappa, o.track_dissipation != 0);
     slot = new elfric_engine{std::move(engine), elfric_law_has_finite_approach(law) == 1, fnv1a(config),
-                             std::move(vector), l.name, o.merge_tolerance};
+                             std::move(vector), l.name, o.merge_tolerance, rule};
   });
 }
 void elfric_engine_destroy(elfric_engine* engine) { delete engine; }

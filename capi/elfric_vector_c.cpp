@@ -25,7 +25,8 @@ namespace {
 using namespace elfric;
 using capi::guarded, capi::need, capi::need_ptr, capi::with_block_capacity;
 
-/// The engine's two-component form; refused by name when the law has none or the engine merges.
+/// The engine's two-component form; refused by name when the law has none, the engine merges within
+/// a tolerance or it has the force-relative rule.
 const any_vector_engine& vector_engine_of(const elfric_engine* engine) {
   const auto& e = need(engine, "engine");
   if (!e.vector)
@@ -37,6 +38,11 @@ const any_vector_engine& vector_engine_of(const elfric_engine* engine) {
                                         "engine has none (a full block merges its cheapest pair); create the "
                                         "engine with merge_tolerance = 0",
                                         e.merge_tolerance));
+  if (e.full_stack_merge != merge_rule::least_bound)
+    throw capi::unsupported(
+        "two tangential components: engine full_stack_merge = ELFRIC_MERGE_FORCE_RELATIVE (1), but the vector "
+        "engine has no merge rule (a full block merges its cheapest pair); create the engine with "
+        "ELFRIC_MERGE_LEAST_BOUND");
   return *e.vector;
 }
 

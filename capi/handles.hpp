@@ -27,4 +27,5 @@ struct elfric_engine {
   std::optional<elfric::any_vector_engine> vector;
   std::string law_name;    ///< for the vector functions' refusal
   double merge_tolerance;  ///< the vector engine has none: its functions refuse a nonzero one
+  elfric::merge_rule full_stack_merge;  ///< nor a merge rule: they refuse force_relative
 };

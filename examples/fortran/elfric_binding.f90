@@ -3,7 +3,17 @@
 module elfric_binding
   use, intrinsic :: iso_c_binding
   implicit none
-  integer(c_int), parameter :: ELFRIC_OK = 0
+  integer(c_int), parameter :: ELFRIC_OK = 0, ELFRIC_INVALID_ARGUMENT = 1, ELFRIC_BAD_STATE = 3, ELFRIC_UNSUPPORTED = 4
+  ! elfric_merge_rule: which pair a full fixed-capacity block merges (force_relative: for impacts)
+  integer(c_int), parameter :: ELFRIC_MERGE_LEAST_BOUND = 0, ELFRIC_MERGE_FORCE_RELATIVE = 1
+
+  ! capi/elfric.h's elfric_engine_options, field for field: fill it with elfric_engine_options_default,
+  ! then pass c_loc of it (a target) to elfric_engine_create.
+  type, bind(c) :: elfric_engine_options
+    real(c_double) :: merge_tolerance
+    integer(c_int) :: track_dissipation
+    integer(c_int) :: full_stack_merge
+  end type
 
   type, bind(c) :: elfric_pair_constants
     real(c_double) :: effective_modulus, effective_shear_modulus, compliance_ratio
@@ -74,6 +84,11 @@ module elfric_binding
       import :: c_ptr
       type(c_ptr), value :: law
     end subroutine
+    subroutine elfric_engine_options_default(options) bind(c)
+      import :: elfric_engine_options
+      type(elfric_engine_options) :: options
+    end subroutine
+    ! options: c_null_ptr (the defaults) or c_loc of an elfric_engine_options
     function elfric_engine_create(law, f, kappa, options, engine) bind(c) result(status)
       import :: c_double, c_int, c_ptr
       type(c_ptr), value :: law, options
@@ -97,6 +112,12 @@ module elfric_binding
       integer(c_int), value :: capacity
       real(c_double), dimension(*) :: state
       integer(c_size_t), value :: bytes
+      integer(c_int) :: status
+    end function
+    function elfric_state_check(engine, state) bind(c) result(status)
+      import :: c_double, c_int, c_ptr
+      type(c_ptr), value :: engine
+      real(c_double), dimension(*) :: state
       integer(c_int) :: status
     end function
     function elfric_step_force(engine, state, fz, fx, result) bind(c) result(status)

@@ -1,6 +1,6 @@
 # SPDX-License-Identifier: MIT
 # The C API (issue 13): Catch2 against the C++ library; the C and Fortran examples against the C++ scene.
-add_executable(elfric_capi_tests test_capi.cpp test_capi_vector.cpp)
+add_executable(elfric_capi_tests test_capi.cpp test_capi_merge.cpp test_capi_vector.cpp)
 target_link_libraries(elfric_capi_tests PRIVATE elfric::c elfric::elfric Catch2::Catch2WithMain)
 find_package(Threads REQUIRED)
 target_link_libraries(elfric_capi_tests PRIVATE Threads::Threads)
@@ -35,15 +35,19 @@ include(CheckLanguage)
 check_language(Fortran)
 if(CMAKE_Fortran_COMPILER)
   enable_language(Fortran)
-  # One example: the bindings module and examples/fortran/<program>; ctest <test> compares its numbers with <reference>'s.
-  function(elfric_fortran_example target program test reference tolerance)
+  # A Fortran 2008 program: the bindings module and `source`, warnings as errors, linked by gfortran.
+  function(elfric_fortran_program target source)
     string(REPLACE "elfric_" "" work ${target})
-    add_executable(${target} ${PROJECT_SOURCE_DIR}/examples/fortran/elfric_binding.f90
-                             ${PROJECT_SOURCE_DIR}/examples/fortran/${program})
+    add_executable(${target} ${PROJECT_SOURCE_DIR}/examples/fortran/elfric_binding.f90 ${source})
     set_target_properties(${target} PROPERTIES Fortran_STANDARD 2008 LINKER_LANGUAGE Fortran
                           Fortran_MODULE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/${work}_modules)
     target_compile_options(${target} PRIVATE -std=f2008 -Wall -Werror)
     target_link_libraries(${target} PRIVATE elfric::c)
+  endfunction()
+  # One example: examples/fortran/<program>; ctest <test> compares its numbers with <reference>'s.
+  function(elfric_fortran_example target program test reference tolerance)
+    string(REPLACE "elfric_" "" work ${target})
+    elfric_fortran_program(${target} ${PROJECT_SOURCE_DIR}/examples/fortran/${program})
     file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/${work})
     add_test(NAME ${test}
              COMMAND ${CMAKE_COMMAND} -DEXAMPLE=$<TARGET_FILE:${target}> -DREFERENCE=$<TARGET_FILE:${reference}>
@@ -56,6 +60,9 @@ if(CMAKE_Fortran_COMPILER)
   target_link_libraries(elfric_vector_orbit PRIVATE elfric::elfric)
   target_compile_options(elfric_vector_orbit PRIVATE ${ELFRIC_WARNINGS})
   elfric_fortran_example(elfric_example_fortran_orbit orbit.f90 capi.example_fortran_orbit elfric_vector_orbit 0)
+  # The bindings' elfric_engine_options against the C struct (size, defaults, full_stack_merge's offset).
+  elfric_fortran_program(elfric_fortran_options ${CMAKE_CURRENT_SOURCE_DIR}/fortran_options.f90)
+  add_test(NAME capi.fortran_options COMMAND elfric_fortran_options)
 else()
   message(STATUS "examples/fortran skipped: no Fortran compiler (apt install gfortran)")
 endif()

@@ -31,17 +31,26 @@ struct handles {
 
 constexpr double E = 210e9, nu = 0.3, radius = 0.005, f = 0.3;
 
-/// Two 10 mm steel spheres: the Hertz law and its engine (merge tolerance 0 unless given).
-inline void make_hertz(handles& h, double friction = f, int track = 1, double merge_tolerance = 0) {
+/// Two 10 mm steel spheres: the Hertz law and its engine (merge tolerance 0 and the default merge rule unless given).
+inline void make_hertz(handles& h, double friction = f, int track = 1, double merge_tolerance = 0,
+                       int merge_rule = ELFRIC_MERGE_LEAST_BOUND) {
   REQUIRE(elfric_pair_equal(E, nu, &h.pair) == ELFRIC_OK);
   REQUIRE(elfric_law_create("hertz", "R=0.005", h.pair, &h.law) == ELFRIC_OK);
   elfric_engine_options o;
   elfric_engine_options_default(&o);
   o.track_dissipation = track;
   o.merge_tolerance = merge_tolerance;
+  o.full_stack_merge = merge_rule;
   elfric_pair_constants c;
   REQUIRE(elfric_pair_get(h.pair, &c) == ELFRIC_OK);
   REQUIRE(elfric_engine_create(h.law, friction, c.compliance_ratio, &o, &h.engine) == ELFRIC_OK);
+}
+
+/// The contact of a state block (the call required to succeed).
+inline elfric_contact contact_of(const elfric_engine* e, const void* st) {
+  elfric_contact c{};
+  REQUIRE(elfric_contact_get(e, st, &c) == ELFRIC_OK);
+  return c;
 }
 
 /// A state block in 8-aligned storage, scalar unless the vector functions are given.
@@ -56,6 +65,12 @@ struct block {
   void* data() { return storage.data(); }
   [[nodiscard]] std::size_t bytes() const { return storage.size() * sizeof(double); }
 };
+
+/// The C block's payload, compared byte for byte with the C++ state.
+template <class State>
+bool same_payload(block& b, const State& ref) {
+  return std::memcmp(static_cast<unsigned char*>(b.data()) + 24, &ref, sizeof ref) == 0;
+}
 
 /// Garbage, and `b` with a layout version after `version`: `check` refuses both, saying why.
 inline void require_damaged_refused(int (*check)(const elfric_engine*, const void*), const elfric_engine* e,

@@ -24,12 +24,6 @@ namespace {
 using namespace elfric;
 using namespace capi_test;
 
-elfric_contact contact_of(const elfric_engine* e, const void* st) {
-  elfric_contact c{};
-  REQUIRE(elfric_contact_get(e, st, &c) == ELFRIC_OK);
-  return c;
-}
-
 /// A random walk in (ζ, ξ) with exact coincidences: back to a turning point, back to an earlier level, zero steps.
 std::vector<std::pair<double, double>> path_with_coincidences(unsigned seed, int n) {
   std::mt19937_64 rng(seed);
@@ -294,7 +288,7 @@ TEST_CASE("capi bad input", "[capi][bad-input]") {
         "tangential law: kappa = 0, but must be finite and >= 2.2e-308 (a normal double > 0)");
   CHECK(elfric_engine_create(law, 0.3, 1e-320, nullptr, &engine) == ELFRIC_INVALID_ARGUMENT);
   CHECK_THAT(elfric_last_error(), Catch::Contains("kappa = 1e-320"));
-  const elfric_engine_options bad_merge{-1, 1};
+  const elfric_engine_options bad_merge{-1, 1, ELFRIC_MERGE_LEAST_BOUND};
   CHECK(elfric_engine_create(law, 0.3, 1, &bad_merge, &engine) == ELFRIC_INVALID_ARGUMENT);
   CHECK(engine == nullptr);
   REQUIRE(elfric_engine_create(law, 0.3, 1.0, nullptr, &engine) == ELFRIC_OK);

@@ -47,12 +47,6 @@ std::vector<vertex> vector_path() {
   return p;
 }
 
-/// The C block's payload, compared byte for byte with the C++ state.
-template <class State>
-bool same_payload(block& b, const State& ref) {
-  return std::memcmp(static_cast<unsigned char*>(b.data()) + 24, &ref, sizeof ref) == 0;
-}
-
 block vector_block(const elfric_engine* e, int capacity) {
   return block(e, capacity, elfric_vector_state_size, elfric_vector_state_init);
 }
@@ -405,6 +399,18 @@ TEST_CASE("capi vector unsupported", "[capi][vector]") {
   CHECK_THAT(elfric_last_error(), Catch::StartsWith("two tangential components: engine merge_tolerance = 0.001"));
   std::vector<double> storage(1000);
   CHECK(elfric_vector_state_init(merging.engine, 16, storage.data(), storage.size() * 8) == ELFRIC_UNSUPPORTED);
+  // The vector engine has no merge rule either: an engine with force_relative is refused the same way.
+  handles relative;
+  make_hertz(relative, f, 1, 0, ELFRIC_MERGE_FORCE_RELATIVE);
+  CHECK(elfric_vector_state_size(relative.engine, 16) == 0);
+  CHECK(elfric_last_error() ==
+        std::string("two tangential components: engine full_stack_merge = ELFRIC_MERGE_FORCE_RELATIVE (1), but "
+                    "the vector engine has no merge rule (a full block merges its cheapest pair); create the "
+                    "engine with ELFRIC_MERGE_LEAST_BOUND"));
+  CHECK(elfric_vector_state_init(relative.engine, 16, storage.data(), storage.size() * 8) == ELFRIC_UNSUPPORTED);
+  CHECK(elfric_vector_step(relative.engine, storage.data(), 1e-6, 0, 0, nullptr) == ELFRIC_UNSUPPORTED);
+  CHECK(elfric_vector_step_batch(relative.engine, 0, nullptr, 0, nullptr, 0, nullptr, 0, nullptr, 0, nullptr, 0,
+                                 nullptr, 0, nullptr) == ELFRIC_UNSUPPORTED);
 }
 
 TEST_CASE("capi vector collinear", "[capi][vector]") {
