@@ -23,7 +23,7 @@ struct history_options_cli : path_options {
   double merge_tolerance = 0;
   int capacity = 0, substeps = 1;
   bool summary = false;
-  std::string units = "none";
+  std::string units = "none", merge_rule;
   vector_history_options vector;  ///< two-component paths (history_vector.hpp)
 };
 
@@ -130,8 +130,11 @@ path_output run_path(const tangential_law<Law>& engine, const load_path& path, i
 
 std::string run_history(const history_options_cli& o) {
   const path_setup setup = validate(o);
+  const merge_rule rule = parse_merge_rule(o.merge_rule, o.capacity);
   const std::string text = read_path_text(o.path);
   if (is_vector_path(text)) {
+    if (!o.merge_rule.empty())
+      throw input_error("--merge-rule: two-component paths (zeta,xi_x,xi_y) have no merge rule (scalar paths only)");
     vector_history_options vector = o.vector;
     vector.capacity = o.capacity;
     return run_vector_history(o, setup, vector, text);
@@ -144,7 +147,7 @@ std::string run_history(const history_options_cli& o) {
         using L = std::decay_t<decltype(l)>;
         require_control(l, control);
         const tangential_law<L> engine(l, o.friction, compliance_ratio_for(l, pair, o.kappa),
-                                       history_options{o.merge_tolerance, true});
+                                       history_options{o.merge_tolerance, true, rule});
         const load_path path = parse_load_path(text, o.path == "-" ? "<stdin>" : o.path, control);
         const loop_labels labels = loop_axis_labels(o.units, L::has_finite_approach,
                                                      L::dimension == law_dimension::plane_2d);
@@ -177,6 +180,7 @@ void add_history_command(CLI::App& root, command& selected) {
   sub->add_option("--capacity", opts->capacity,
                   "fixed memory of 4, 8, 16, 32 or 64 bands (default 0: exact); with --bands: 16 or 64")
       ->transform(whole_number());
+  sub->add_option("--merge-rule", opts->merge_rule, merge_rule_help);
   sub->add_option("--substeps", opts->substeps,
                   "N straight sub-segments per path row, one output row each (a force cycle given by its\n"
                   "vertices then plots as a loop); default 1")

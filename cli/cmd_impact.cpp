@@ -20,7 +20,7 @@ struct impact_options_cli {
   law_options law;
   double mass = -1, gyration = 0.4, friction = -1, normal_velocity = -1;
   std::optional<double> kappa;
-  std::string bodies = "base", psi, tangential_velocity, plot;
+  std::string bodies = "base", psi, tangential_velocity, plot, merge_rule;
   int steps = 2000, capacity = 0;
   bool trace = false;
 };
@@ -67,6 +67,7 @@ std::string run_impact(const impact_options_cli& o) {
   require_one_material(o.law);
   const auto [pair, law] = validate_law(o.law, o.friction, o.kappa);
   const impact_masses masses = masses_of(o);
+  const merge_rule rule = parse_merge_rule(o.merge_rule, o.capacity);
   return std::visit(
       [&](const auto& l) -> std::string {
         using L = std::decay_t<decltype(l)>;
@@ -79,7 +80,8 @@ std::string run_impact(const impact_options_cli& o) {
           std::vector<oblique_impact_result> results;
           for (double vt : speeds) {
             results.push_back(with_capacity(o.capacity, [&]<class State>(State) {
-              return oblique_impact<L, State>(l, o.friction, kappa, masses, {o.normal_velocity, vt}, {o.steps, o.trace});
+              return oblique_impact<L, State>(l, o.friction, kappa, masses, {o.normal_velocity, vt},
+                                              {o.steps, o.trace, rule});
             }));
             const auto& r = results.back();
             const double row[] = {r.psi_in, r.psi_out, r.tangential_velocity_out, r.normal_velocity_out, r.duration,
@@ -144,6 +146,7 @@ void add_impact_command(CLI::App& root, command& selected) {
   sub->add_option("--steps", o->steps, "time steps per frictionless contact duration")->transform(whole_number())->capture_default_str();
   sub->add_option("--capacity", o->capacity, "fixed memory of 4, 8, 16, 32 or 64 bands (default 0: exact)")->transform(whole_number())
       ->capture_default_str();
+  sub->add_option("--merge-rule", o->merge_rule, merge_rule_help);
   sub->add_flag("--trace", o->trace, "print t,zeta,xi,Fz,Fx,regime for each step of one impact");
   sub->add_option("--plot", o->plot, "also render psi_out(psi_in) against rigid Coulomb to FILE.svg or FILE.png");
   sub->footer(law_list_help());

@@ -102,6 +102,25 @@ auto with_capacity(int capacity, Run&& run) {
   }
 }
 
+/// --merge-rule: which pair a full fixed memory merges (history/tangential_parameters.hpp). Empty
+/// (not given) is the default; a rule is only meaningful with a fixed --capacity (not 0, exact).
+inline merge_rule parse_merge_rule(const std::string& rule, int capacity) {
+  if (rule.empty()) return merge_rule::least_bound;
+  if (rule != "least_bound" && rule != "force_relative")
+    throw input_error(fmt::format("--merge-rule = '{}' must be least_bound or force_relative", rule));
+  if (capacity == 0)
+    throw input_error(fmt::format("--merge-rule {} needs --capacity 4, 8, 16, 32 or 64: the exact memory (capacity 0) "
+                                  "never merges",
+                                  rule));
+  return rule == "force_relative" ? merge_rule::force_relative : merge_rule::least_bound;
+}
+
+/// The help text of --merge-rule, shared by history and impact.
+inline constexpr const char* merge_rule_help =
+    "with --capacity: which pair a full memory merges: least_bound (default: the least bound on the\n"
+    "change of Fx) or force_relative (for impacts: keeps the error small against the current f*Fz\n"
+    "while the contact unloads, where least_bound's merges show; docs/history.md, 'merging')";
+
 /// κ: the option, else the law's own (local laws: k_z/k_x), else the bodies' E*/(4G*).
 template <class Law>
 double compliance_ratio_for(const Law& law, const std::optional<contact_pair>& pair,

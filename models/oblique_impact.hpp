@@ -59,6 +59,7 @@ struct impact_velocities {
 struct impact_options {
   int steps = 2000;    ///< time steps over the frictionless contact duration
   bool trace = false;  ///< keep every step (t, ζ, ξ, F_z, F_x, regime)
+  merge_rule full_stack_merge = merge_rule::least_bound;  ///< fixed_state<N> only (docs/history.md, "merging")
 };
 
 struct impact_trace_row {
@@ -153,7 +154,8 @@ oblique_impact_result oblique_impact(const Law& law, double friction, double kap
   const int steps = impact_steps(law, kappa, masses, normal, options.steps);
   const double dt = normal.duration / steps;
 
-  const tangential_law<Law> engine(law, friction, kappa);  // dissipation tracked
+  // dissipation tracked; the merge rule matters only for fixed_state<N>
+  const tangential_law<Law> engine(law, friction, kappa, {.full_stack_merge = options.full_stack_merge});
   State st;
   auto contact = [&](double zeta, double xi) {
     const step_result r = engine.step(st, zeta, xi);

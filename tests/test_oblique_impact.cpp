@@ -137,6 +137,27 @@ TEST_CASE("oblique impact: fixed memory converges", "[impact]") {
   }
 }
 
+TEST_CASE("oblique impact: merge rule", "[impact]") {
+  // impact_options::full_stack_merge reaches the engine: at capacity 16 force_relative gives another
+  // ψ_out than least_bound, still close to the exact engine's (docs/history.md, "merging": it moves
+  // ψ_out by up to 2.4e-3 on the benchmark's impact, least_bound by 5.4e-4).
+  const steel_sphere s;
+  for (const double psi : {0.5, 2.0}) {
+    INFO("psi_in = " << psi);
+    const auto run = [&]<class State>(State, merge_rule rule) {
+      return oblique_impact<hertz_law, State>(s.law, s.friction, s.kappa, s.masses, s.at(psi), {2000, false, rule})
+          .psi_out;
+    };
+    const double exact = run(dynamic_state{}, merge_rule::least_bound);
+    const double least = run(fixed_state<16>{}, merge_rule::least_bound);
+    const double relative = run(fixed_state<16>{}, merge_rule::force_relative);
+    CHECK(least == oblique_impact<hertz_law, fixed_state<16>>(s.law, s.friction, s.kappa, s.masses, s.at(psi)).psi_out);
+    CHECK(relative != least);
+    CHECK(std::abs(relative - exact) < 3e-3);
+    CHECK(run(dynamic_state{}, merge_rule::force_relative) == exact);  // the exact memory never merges
+  }
+}
+
 TEST_CASE("oblique impact: bad input", "[impact][bad-input]") {
   // oblique impact: bad input names the parameter
   const steel_sphere s;

@@ -34,8 +34,28 @@ expect_error force_slides "$dir/force_slides.csv:3: force control" 'Fz,Fx\n10,0\
 expect_error bad_control "--control = 'torque'" 'zeta,xi\n1e-6,0\n' --control torque
 expect_error bad_capacity "--capacity = 5" 'zeta,xi\n1e-6,0\n' --capacity 5
 friction=-1 expect_error bad_friction "--friction = -1" 'zeta,xi\n1e-6,0\n'
+expect_error merge_rule_without_capacity "--merge-rule force_relative needs --capacity" 'zeta,xi\n1e-6,0\n' \
+  --merge-rule force_relative
+expect_error bad_merge_rule "--merge-rule = 'fast' must be least_bound or force_relative" 'zeta,xi\n1e-6,0\n' \
+  --capacity 4 --merge-rule fast
+expect_error merge_rule_vector "two-component paths (zeta,xi_x,xi_y) have no merge rule" \
+  'zeta,xi_x,xi_y\n1e-6,0,0\n' --capacity 16 --bands --merge-rule least_bound
 "$elfric" history "${law[@]}" --friction 0.3 --path "$dir/does_not_exist.csv" > "$dir/out" 2> "$dir/err"
 if [ $? -ne 2 ] || ! grep -qF "cannot open" "$dir/err"; then echo "FAIL missing file"; fail=1; else echo "pass missing file"; fi
+
+# --merge-rule on an impact-like path (zeta = 5 um sin(pi t), 200 steps, xi oblique with a reversal):
+# a full capacity-4 stack merges, and the two rules give different Fx; least_bound is the default.
+awk 'BEGIN { pi = atan2(0, -1); s = 0.3 * 1.7 / 1.4 * 5e-6; print "zeta,xi"
+  for (k = 1; k < 200; k++) { t = k / 200; printf "%.17g,%.17g\n", 5e-6 * sin(pi * t), s * (0.5 * sin(2 * pi * t) + 0.4 * t) } }' \
+  > "$dir/impact.csv"
+run_rule() { "$elfric" history "${law[@]}" --friction 0.3 --path "$dir/impact.csv" --capacity 4 "$@" | cut -d, -f4; }
+least=$(run_rule --merge-rule least_bound); relative=$(run_rule --merge-rule force_relative); default=$(run_rule)
+if [ "$(echo "$relative" | wc -l)" -ne 200 ] || [ "$least" = "$relative" ] || [ "$least" != "$default" ]; then
+  echo "FAIL --merge-rule: $(echo "$relative" | wc -l) rows, rules differ: $([ "$least" != "$relative" ] && echo yes)"
+  fail=1
+else
+  echo "pass --merge-rule (least_bound and force_relative differ on the impact path)"
+fi
 
 # A good file with comments, from stdin, gives one row per vertex.
 rows=$(printf '# a comment\nzeta,xi\n1e-6,0\n\n1e-6,1e-7\n' | "$elfric" history "${law[@]}" --friction 0.3 --path - | wc -l)

@@ -2,7 +2,7 @@
 # SPDX-License-Identifier: MIT
 # elfric impact: sliding throughout from psi_in = 4 chi - 1 (psi_out = psi_in - 4 chi to the
 # rebound speed's O(dt^2)), rigid limits of the CSV, --trace from first touch to separation,
-# and the default scene's impact section.
+# --merge-rule, and the default scene's impact section.
 set -euo pipefail
 elfric=$(realpath "$1")
 args=(impact --law hertz --param R=0.01 --body E=2.1e11,nu=0.3 --mass 0.0329 --friction 0.3 --vn 0.1)
@@ -22,6 +22,21 @@ for case in "0.5 stuck" "2 gross-slip"; do
           if (bad) { print bad; exit 1 } }'
 done
 tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
+# --merge-rule with --capacity (docs/history.md, "merging"): both rules keep psi_out near the exact
+# engine's at capacity 16 (force_relative moves it by up to 2.4e-3 on the benchmark's impact), and
+# they differ; without --capacity, or an unknown rule: exit 2, one line naming it, no stdout.
+psi_out() { "$elfric" "${args[@]}" --psi 0.5,2 --steps 400 "$@" | awk -F, 'NR > 1 { print $2 }'; }
+exact=$(psi_out)
+least=$(psi_out --capacity 16 --merge-rule least_bound)
+relative=$(psi_out --capacity 16 --merge-rule force_relative)
+[[ "$least" != "$relative" ]] || { echo "--merge-rule: the two rules give the same psi_out"; exit 1; }
+paste <(echo "$exact") <(echo "$relative") | awk '{ d = $1 - $2; if (d < 0) d = -d
+  if (d > 5e-3) { print "force_relative: psi_out " $2 " against exact " $1; exit 1 } }'
+for bad in "--merge-rule force_relative:needs --capacity" "--capacity 16 --merge-rule fast:--merge-rule = 'fast'"; do
+  set +e; o=$("$elfric" "${args[@]}" --psi 1 ${bad%%:*} 2> "$tmp/err"); rc=$?; set -e
+  [[ $rc == 2 && -z "$o" && $(wc -l < "$tmp/err") == 1 ]] && grep -qF -- "${bad#*:}" "$tmp/err" ||
+    { echo "impact ${bad%%:*}: rc $rc"; cat "$tmp/err"; exit 1; }
+done
 # --plot draws rigid Coulomb as a function over the plotted range, with its kink at psi_in = 4 chi,
 # not only at the given incidences (issue 12, item 11): two incidences, a curve of hundreds of points.
 if command -v gnuplot >/dev/null; then
