@@ -76,21 +76,31 @@ any_state virgin_state(std::optional<int> capacity) {
   }
 }
 
+/// The merge_rule keyword: the rule's name in history/tangential_parameters.hpp.
+merge_rule merge_rule_of(const std::string& name) {
+  if (name == "least_bound") return merge_rule::least_bound;
+  if (name == "force_relative") return merge_rule::force_relative;
+  throw std::invalid_argument(
+      fmt::format("TangentialLaw: merge_rule = '{}' must be 'least_bound' or 'force_relative'", name));
+}
+
 struct py_engine {
   py_law law;
   double f, kappa, merge_tolerance;
   bool track_dissipation;
   std::optional<int> capacity;
+  std::string merge_rule;  ///< as given (validated): pickled and read back by name
   any_engine engine;
 };
 
 std::shared_ptr<const py_engine> make_py_engine(const py_law& law, double f, std::optional<double> kappa,
-                                                std::optional<int> capacity, double merge, bool track) {
+                                                std::optional<int> capacity, double merge, bool track,
+                                                const std::string& rule) {
   if (!kappa) kappa = law.kappa;
   if (!kappa) throw std::invalid_argument(fmt::format("TangentialLaw: kappa is required for law {} (made without a pair)", law.name));
   virgin_state(capacity);  // validates the capacity
-  any_engine engine = make_engine(law.law, f, *kappa, history_options{merge, track});
-  return std::make_shared<const py_engine>(py_engine{law, f, *kappa, merge, track, capacity, std::move(engine)});
+  any_engine engine = make_engine(law.law, f, *kappa, history_options{merge, track, merge_rule_of(rule)});
+  return std::make_shared<const py_engine>(py_engine{law, f, *kappa, merge, track, capacity, rule, std::move(engine)});
 }
 
 /// One contact: its engine (shared) and its state.
@@ -387,17 +397,22 @@ PYBIND11_MODULE(_elfric, m) {
       "The tangential law with memory of a normal law (Jäger's reduction Q = f [F(zeta) - F(zeta*)]).\n"
       "f: Coulomb coefficient; kappa: compliance ratio (default: the law's pair or local springs);\n"
       "capacity: None (exact memory) or 4, 8, 16, 32, 64 bands (merging, with an error bound);\n"
-      "merge_tolerance: merge bands whose weights differ by <= tol*f. Units are the caller's.")
+      "merge_tolerance: merge bands whose weights differ by <= tol*f;\n"
+      "merge_rule: which pair a full fixed-capacity memory merges: 'least_bound' (default) or\n"
+      "'force_relative' (for impacts: the error stays small against the current f*Fz while the contact\n"
+      "unloads; docs/history.md, 'merging'); no effect with capacity None. Units are the caller's.")
       .def(py::init([](const py_law& law, double f, std::optional<double> kappa, std::optional<int> capacity,
-                       double merge, bool track) {
-             return std::const_pointer_cast<py_engine>(make_py_engine(law, f, kappa, capacity, merge, track));
+                       double merge, bool track, const std::string& rule) {
+             return std::const_pointer_cast<py_engine>(make_py_engine(law, f, kappa, capacity, merge, track, rule));
            }),
            py::arg("law"), py::arg("f"), py::arg("kappa") = py::none(), py::arg("capacity") = py::none(),
-           py::arg("merge_tolerance") = 0.0, py::arg("track_dissipation") = true)
+           py::arg("merge_tolerance") = 0.0, py::arg("track_dissipation") = true,
+           py::arg("merge_rule") = "least_bound")
       .def_property_readonly("law", [](const py_engine& e) { return e.law; })
       .def_property_readonly("f", [](const py_engine& e) { return e.f; })
       .def_property_readonly("kappa", [](const py_engine& e) { return e.kappa; })
       .def_property_readonly("capacity", [](const py_engine& e) { return e.capacity; })
+      .def_property_readonly("merge_rule", [](const py_engine& e) { return e.merge_rule; })
       .def("contact", [](const std::shared_ptr<py_engine>& e) { return py_contact{e, virgin_state(e->capacity)}; },
            "A virgin contact (zeta = 0, xi = 0, no memory).")
       .def("run", [](const std::shared_ptr<py_engine>& e, const array& zeta, const array& xi) {
@@ -424,11 +439,14 @@ PYBIND11_MODULE(_elfric, m) {
            }, py::arg("n"), "n virgin contacts stepped together from arrays.")
       .def("_cpp_loop_seconds", [](const py_engine& e, const array& z, const array& x) { return cpp_loop_seconds(e, z, x); })
       .def(py::pickle(
-          [](const py_engine& e) { return py::make_tuple(e.law, e.f, e.kappa, e.capacity, e.merge_tolerance, e.track_dissipation); },
-          [](const py::tuple& t) {
+          [](const py_engine& e) {
+            return py::make_tuple(e.law, e.f, e.kappa, e.capacity, e.merge_tolerance, e.track_dissipation,
+                                  e.merge_rule);
+          },
+          [](const py::tuple& t) {  // 6 items: pickled before merge_rule existed (least_bound)
             return std::const_pointer_cast<py_engine>(make_py_engine(
                 t[0].cast<py_law>(), t[1].cast<double>(), t[2].cast<double>(), t[3].cast<std::optional<int>>(),
-                t[4].cast<double>(), t[5].cast<bool>()));
+                t[4].cast<double>(), t[5].cast<bool>(), t.size() > 6 ? t[6].cast<std::string>() : "least_bound"));
           }));
 
   py::class_<py_contact>(m, "Contact", "The state of one contact of a TangentialLaw (made by TangentialLaw.contact()).")

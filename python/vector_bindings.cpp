@@ -16,6 +16,7 @@
 #include <elfric/history/vector_frame.hpp>
 #include <elfric/history/vector_tangential_law.hpp>
 #include <elfric/laws/errors.hpp>
+#include <elfric/models/any_vector_engine.hpp>
 
 #include "py_law.hpp"
 
@@ -24,14 +25,6 @@ namespace py = pybind11;
 namespace elfric::python {
 namespace {
 
-template <class Variant>
-struct vector_engines_of;
-template <class... Law>
-struct vector_engines_of<std::variant<Law...>> {
-  using type = std::variant<vector_tangential_law<Law>...>;
-};
-/// vector_tangential_law<L> for every alternative of any_law; only 3D laws with a finite approach are made.
-using any_vector_engine = vector_engines_of<any_law>::type;
 using any_vector_state = std::variant<dynamic_vector_state, fixed_vector_state<16>, fixed_vector_state<64>>;
 
 template <class Engine>
@@ -56,15 +49,11 @@ std::shared_ptr<py_vector_engine> make_vector_engine(const py_law& law, double f
   if (!kappa) kappa = law.kappa;
   if (!kappa) throw std::invalid_argument(fmt::format("VectorTangentialLaw: kappa is required for law {} (made without a pair)", law.name));
   virgin_vector_state(capacity);  // validates the capacity
-  any_vector_engine engine = std::visit([&](const auto& l) -> any_vector_engine {
-    using L = std::decay_t<decltype(l)>;
-    if constexpr (!two_component_law<L>)
-      throw std::invalid_argument(fmt::format("VectorTangentialLaw: law {} is not axisymmetric (3D) with a finite "
-                                              "approach; two tangential components need one", law.name));
-    else
-      return vector_tangential_law<L>(l, f, *kappa, track);
-  }, law.law);
-  return std::make_shared<py_vector_engine>(py_vector_engine{law, f, *kappa, capacity, std::move(engine)});
+  std::optional<any_vector_engine> engine = elfric::make_vector_engine(law.law, f, *kappa, track);
+  if (!engine)
+    throw std::invalid_argument(fmt::format("VectorTangentialLaw: law {} is not axisymmetric (3D) with a finite "
+                                            "approach; two tangential components need one", law.name));
+  return std::make_shared<py_vector_engine>(py_vector_engine{law, f, *kappa, capacity, std::move(*engine)});
 }
 
 vec2 vec2_of(const py::object& xi) {

@@ -341,3 +341,59 @@ def test_vector_force_control():
     assert (c.F, c.xi, c.zeta, c.dissipation) == before
     with pytest.raises(elfric.ModelError, match="step 1"):
         vl.run_force(np.array([p0, p0]), np.array([[0.0, 0.0], [f * p0, 0.0]]))
+
+
+def impact_path(n=400, seed=15):
+    """An impact-like path: zeta = zeta_p sin(pi t), loaded in many small steps and unloaded to just
+    above separation; xi oblique with a reversal and a little noise (as tests/capi/test_capi_merge.cpp)."""
+    f, kappa, zeta_p = 0.3, STEEL.kappa, 5e-6
+    t = np.arange(1, n) / n
+    noise = np.random.default_rng(seed).uniform(-0.02, 0.02, t.size)
+    return zeta_p * np.sin(np.pi * t), f * kappa * zeta_p * (0.5 * np.sin(2 * np.pi * t) + 0.4 * t + noise)
+
+
+def test_merge_rule():
+    """merge_rule='force_relative' (docs/history.md, 'merging'): at capacity 4 on an impact path the two
+    rules differ, and at the end of unloading force_relative is closer to the exact engine against the
+    current f Fz; the rule is kept by pickling; any other name is a ValueError naming it."""
+    law, f = elfric.Hertz(R=0.005, pair=STEEL), 0.3
+    zeta, xi = impact_path()
+    exact = elfric.TangentialLaw(law, f).run(zeta, xi)
+    runs = {rule: elfric.TangentialLaw(law, f, capacity=4, merge_rule=rule).run(zeta, xi)
+            for rule in ("least_bound", "force_relative")}
+    assert runs["least_bound"]["bands"].max() == 4  # the stack was full: the rule was used
+    assert np.abs(runs["least_bound"]["Fx"] - runs["force_relative"]["Fx"]).max() > 1e-3 * f * exact["Fz"].max()
+    unloading = slice(int(0.9 * zeta.size), None)  # the last tenth: Fz falls to 2 % of its peak
+    error = {rule: np.max(np.abs(r["Fx"][unloading] - exact["Fx"][unloading]) / (f * exact["Fz"][unloading]))
+             for rule, r in runs.items()}
+    assert error["force_relative"] < 0.5 * error["least_bound"], error
+    # The default is least_bound; the rule is a property and survives pickling.
+    assert np.array_equal(elfric.TangentialLaw(law, f, capacity=4).run(zeta, xi)["Fx"], runs["least_bound"]["Fx"])
+    tl = elfric.TangentialLaw(law, f, capacity=4, merge_rule="force_relative")
+    assert tl.merge_rule == "force_relative" and pickle.loads(pickle.dumps(tl)).merge_rule == "force_relative"
+    c = tl.contact()
+    c.run(zeta[:200], xi[:200])
+    back = pickle.loads(pickle.dumps(c))
+    back.run(zeta[200:], xi[200:])
+    assert back.Fx == runs["force_relative"]["Fx"][-1]
+    for bad in ("force-relative", "", "LEAST_BOUND"):
+        with pytest.raises(ValueError, match=f"merge_rule = '{bad}' must be 'least_bound' or 'force_relative'"):
+            elfric.TangentialLaw(law, f, capacity=4, merge_rule=bad)
+
+
+@pytest.mark.skipif(CLI is None, reason="ELFRIC_CLI not set")
+def test_merge_rule_against_the_cli(tmp_path):
+    """force_relative from Python equals `elfric history --capacity N --merge-rule force_relative` to the bit."""
+    zeta, xi = impact_path()
+    path = tmp_path / "impact.csv"
+    path.write_text("zeta,xi\n" + "".join(f"{z!r},{x!r}\n" for z, x in zip(zeta, xi)))
+    law = elfric.Hertz(R=0.005, pair=STEEL)
+    for capacity in (4, 16):
+        out = subprocess.run([CLI, "history", "--law", "hertz", "--param", "R=0.005", "--body", "E=2.1e11,nu=0.3",
+                              "--friction", "0.3", "--path", str(path), "--capacity", str(capacity),
+                              "--merge-rule", "force_relative"], check=True, capture_output=True, text=True).stdout
+        rows = out.splitlines()
+        column = rows[0].split(",").index("Fx")
+        cli_fx = np.array([float(r.split(",")[column]) for r in rows[1:]])
+        mine = elfric.TangentialLaw(law, 0.3, capacity=capacity, merge_rule="force_relative").run(zeta, xi)["Fx"]
+        assert np.array_equal(cli_fx, mine)
