@@ -75,11 +75,12 @@ std::string run_plan(const plan_options_cli& o) {
               plan_tangential_model(l, o.friction, kappa, scene_laps(o, l, kappa), {o.tolerance, dissipation});
           std::string out = fmt::format("# tolerance {} of f*Fz over {} steps in contact; dissipation tracking {}\n",
                                         o.tolerance, plan.steps, plan.dissipation_needed ? "needed" : "not needed");
-          out += "model,max_error,ns_per_step,bytes_per_contact,tracks_dissipation,chosen\n";
+          out += "model,max_error,ns_per_step,bytes_per_contact,tracks_dissipation,chosen,merge_rule\n";
           for (std::size_t i = 0; i < plan.candidates.size(); ++i) {
             const plan_candidate& c = plan.candidates[i];
-            out += fmt::format("{},{:.3e},{:.1f},{},{},{}\n", c.model, c.max_error, c.ns_per_step, c.bytes,
-                               c.tracks_dissipation ? "yes" : "no", plan.chosen == i ? "yes" : "");
+            const char* rule = !c.rule ? "" : *c.rule == merge_rule::force_relative ? "force_relative" : "least_bound";
+            out += fmt::format("{},{:.3e},{:.1f},{},{},{},{}\n", c.model, c.max_error, c.ns_per_step, c.bytes,
+                               c.tracks_dissipation ? "yes" : "no", plan.chosen == i ? "yes" : "", rule);
           }
           return out;
         }
@@ -96,8 +97,9 @@ void add_plan_command(CLI::App& root, command& selected) {
                   "every cheaper tangential model on it, and reports each one's max |Fx - Fx,exact|/(f Fz),\n"
                   "ns per step (measured here), bytes per contact and whether it can report dissipation;\n"
                   "'chosen' marks the first (cheapest) within --tolerance: none, cattaneo-mindlin (monotone),\n"
-                  "masing-1 (one turning point), lookup-table, capacity-N (smallest N; -level: level-relative\n"
-                  "merges), merge-1e-k (largest delta), exact. The scene: --path (zeta,xi) or --impacts.\n") +
+                  "masing-1 (one turning point), lookup-table, capacity-N (smallest N; merge rule least_bound,\n"
+                  "and capacity-N-force-relative: force_relative, for impacts; column merge_rule), merge-1e-k\n"
+                  "(largest delta), exact. The scene: --path (zeta,xi) or --impacts.\n") +
           units_note);
   add_law_options(*sub, o->law);
   sub->add_option("--friction", o->friction, "Coulomb coefficient f > 0")->transform(decimal_number())->required();

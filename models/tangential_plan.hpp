@@ -6,8 +6,9 @@
 // 35, eq. 9; Jäger 1998 for general F); Masing with one turning point, F_x = F_r ± 2·CM(|ξ − ξ_r|/2)
 // (Mindlin & Deresiewicz 1953, J. Appl. Mech. 20, eq. 5.9 for Hertz); a lookup table of the
 // monotone loading surface (tables/loading_table.hpp, bilinear); the engine with fixed_state<N>
-// for the smallest N; the engine with δ-merging for the largest δ; the exact engine. The
-// memoryless models measure ξ from where the contact began. Units are the caller's.
+// for the smallest N, each N with both merge rules (least_bound, then force_relative: impacts);
+// the engine with δ-merging for the largest δ; the exact engine. The memoryless models measure ξ
+// from where the contact began. Units are the caller's.
 #pragma once
 #include <algorithm>
 #include <chrono>
@@ -16,6 +17,7 @@
 #include <optional>
 #include <string>
 #include <type_traits>
+#include <utility>
 #include <vector>
 
 #include <fmt/format.h>
@@ -44,6 +46,7 @@ struct plan_candidate {
   double ns_per_step;       ///< measured here, one thread (a report, not a guarantee)
   std::size_t bytes;        ///< per contact, at the peak over the laps
   bool tracks_dissipation;  ///< the model can report the dissipation
+  std::optional<merge_rule> rule{};  ///< the merge rule of a fixed-capacity engine (none for the others)
 };
 
 struct tangential_plan {
@@ -214,7 +217,9 @@ tangential_plan plan_tangential_model(const Law& law, double f, double kappa, co
   if (!(max_zeta > 0)) throw model_error("plan: the scene never brings the bodies into contact");
 
   const bool track = request.dissipation;
-  const auto engine = [&](double delta) { return tangential_law<Law>(law, f, kappa, {delta, track}); };
+  const auto engine = [&](double delta, merge_rule rule = merge_rule::least_bound) {
+    return tangential_law<Law>(law, f, kappa, {delta, track, rule});
+  };
   std::vector<std::vector<double>> exact_fx, limit;
   tangential_plan plan{{}, std::nullopt, track, 0};
   for (const auto& lap : laps) {
@@ -240,12 +245,17 @@ tangential_plan plan_tangential_model(const Law& law, double f, double kappa, co
   add("masing-1", closed(law, f, kappa, closed::kind::masing));
   add("lookup-table", detail::table_model<Law>(engine(0), max_zeta));
 
-  // fixed capacity: the smallest N within ε
+  // fixed capacity: the smallest N within ε with either merge rule; both rules are reported at
+  // that N (least_bound first: it is the cheaper step), and at the largest N when none is within ε
   bool found = false;
   const auto try_capacity = [&]<class State>(State, std::size_t n, bool largest) {
     if (found) return;
-    found = add(fmt::format("capacity-{}", n), detail::engine_model<Law, State>(engine(0)));
-    if (!found && !largest) out.pop_back();  // keep the largest tried when none is within ε
+    for (const auto& [rule, suffix] : {std::pair{merge_rule::least_bound, ""},
+                                       std::pair{merge_rule::force_relative, "-force-relative"}}) {
+      found = add(fmt::format("capacity-{}{}", n, suffix), detail::engine_model<Law, State>(engine(0, rule))) || found;
+      out.back().rule = rule;
+    }
+    if (!found && !largest) out.resize(out.size() - 2);
   };
   try_capacity(fixed_state<4>{}, 4, false);
   try_capacity(fixed_state<8>{}, 8, false);

@@ -3,7 +3,8 @@
 # elfric plan on the default scene's spheres (two steel spheres R = 10 mm, f = 0.3, zeta = 5 um):
 # a normal load alone needs no tangential model, a monotone loading the Cattaneo-Mindlin closed
 # form, the fretting cycle (Q* = 0.6 f Fz) Masing with one turning point (Mindlin-Deresiewicz is
-# exact there), the oblique impacts the engine; asking for dissipation rules out the closed forms.
+# exact there), the oblique impacts the engine (a fixed capacity with the force_relative merge rule);
+# asking for dissipation rules out the closed forms.
 set -euo pipefail
 elfric=$(realpath "$1")
 tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
@@ -34,6 +35,17 @@ imp=(--impacts 0.5,2,6 --mass 0.0329 --vn 0.1 --bodies equal --steps 400)
 out=$("$elfric" plan "${law[@]}" "${imp[@]}" --tolerance 1e-3)
 echo "$out"
 echo "$out" | chosen | grep -Eq '^(capacity-|merge-|exact)' || { echo "impacts: not an engine model"; exit 1; }
+# The default scene's impacts (docs/plan.md): each fixed capacity tried with both merge rules, named
+# in the merge_rule column; the chosen model's measured error within the tolerance. force_relative
+# meets 1e-3 of the current f Fz at capacity 32 (5.4e-4), where least_bound (1.2e-3) would need 64.
+out=$("$elfric" plan "${law[@]}" --impacts 0.25,0.5,1,2,4,6,8 --mass 0.0329 --vn 0.1 --bodies equal --tolerance 1e-3)
+echo "$out"
+echo "$out" | awk -F, -v tol=1e-3 '/^#/ { next } !header { for (i = 1; i <= NF; i++) col[$i] = i; header = 1; next }
+  { rule[$col["merge_rule"]] = 1 }
+  $col["chosen"] == "yes" { chosen = $1; error = $col["max_error"] }
+  END { if (!rule["least_bound"] || !rule["force_relative"]) { print "impacts: the report lacks a merge rule"; exit 1 }
+        if (chosen == "" || error + 0 > tol) { print "impacts: chose " chosen " with error " error; exit 1 }
+        if (chosen != "capacity-32-force-relative") { print "impacts: chose " chosen; exit 1 } }'
 out=$("$elfric" plan "${law[@]}" --path "$tmp/normal.csv" --tolerance 1e-9 --outputs fx,dissipation)
 echo "$out" | grep -q "dissipation tracking needed"
 [[ "$(echo "$out" | chosen)" != none ]] || { echo "dissipation asked: chose none"; exit 1; }
