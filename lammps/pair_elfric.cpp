@@ -278,13 +278,14 @@ void PairElfric::compute(int eflag, int vflag) {
 }
 
 // F on i (and −F on j), the torques, the friction work and the virial of one contact.
-void PairElfric::apply(const contact_pair& p, const double* f_i, const double* torque_i, const double* torque_j,
+template <int Dim>
+inline void PairElfric::apply(const contact_pair& p, const double* f_i, const double* torque_i, const double* torque_j,
                        double dissipation) {
   const int nlocal = atom->nlocal;
   const bool newton = force->newton_pair;
   double** f = atom->f;
   double** torque = atom->torque;
-  const int axes = three_d_ ? 3 : 2, spin_axis = three_d_ ? 0 : 2;  // 2D: forces in xy, torques about z
+  constexpr int axes = Dim, spin_axis = Dim == 3 ? 0 : 2;  // 2D: forces in xy, torques about z
   for (int k = 0; k < axes; k++) f[p.i][k] += f_i[k];
   for (int k = spin_axis; k < 3; k++) torque[p.i][k] += torque_i[k];
   // A local-ghost pair without newton is computed on both ranks: half the work on each.
@@ -297,12 +298,14 @@ void PairElfric::apply(const contact_pair& p, const double* f_i, const double* t
 }
 
 // The state a contact steps: its own, or a scratch copy in setup force calls.
-double* PairElfric::working(double* state, bool advance) {
+inline double* PairElfric::working(double* state, bool advance) {
   if (advance) return state;
   return static_cast<double*>(std::memcpy(scratch_.data(), state, sizeof(double) * scratch_.size()));
 }
 
-void PairElfric::contact_2d(const contact_pair& p, const el::contact_material& m, double* state, bool advance) {
+// Inlined into compute's loop: called out of line, the 2D run (lammps/examples/shear.in) took 4 %
+// longer than with the step written in the loop (perf: the pair's own share 25 % against 20 %).
+[[gnu::always_inline]] inline void PairElfric::contact_2d(const contact_pair& p, const el::contact_material& m, double* state, bool advance) {
   double** v = atom->v;
   double** omega = atom->omega;
   const double* radius = atom->radius;
@@ -322,10 +325,10 @@ void PairElfric::contact_2d(const contact_pair& p, const el::contact_material& m
   const double f_i[3] = {fn * nx - force_on.tangential * tx, fn * ny - force_on.tangential * ty, 0.0};
   const double torque_i[3] = {0.0, 0.0, radius[i] * force_on.tangential};
   const double torque_j[3] = {0.0, 0.0, radius[j] * force_on.tangential};
-  apply(p, f_i, torque_i, torque_j, force_on.dissipation);
+  apply<2>(p, f_i, torque_i, torque_j, force_on.dissipation);
 }
 
-void PairElfric::contact_3d(const contact_pair& p, const el::contact_material& m, double* state, bool advance) {
+inline void PairElfric::contact_3d(const contact_pair& p, const el::contact_material& m, double* state, bool advance) {
   double** v = atom->v;
   double** omega = atom->omega;
   const double* radius = atom->radius;
@@ -357,7 +360,7 @@ void PairElfric::contact_3d(const contact_pair& p, const el::contact_material& m
   const double nxf[3] = {n[1] * ft[2] - n[2] * ft[1], n[2] * ft[0] - n[0] * ft[2], n[0] * ft[1] - n[1] * ft[0]};
   const double torque_i[3] = {-radius[i] * nxf[0], -radius[i] * nxf[1], -radius[i] * nxf[2]};
   const double torque_j[3] = {-radius[j] * nxf[0], -radius[j] * nxf[1], -radius[j] * nxf[2]};
-  apply(p, f_i, torque_i, torque_j, out.dissipation);
+  apply<3>(p, f_i, torque_i, torque_j, out.dissipation);
 }
 
 // The state of contact (i, j): stored with whichever atom's list holds the pair.

@@ -56,6 +56,7 @@ class PairElfric : public Pair {
   void contact_2d(const contact_pair& p, const elfric::lammps::contact_material& m, double* state, bool advance);
   void contact_3d(const contact_pair& p, const elfric::lammps::contact_material& m, double* state, bool advance);
   double* working(double* state, bool advance);
+  template <int Dim>  // 2: forces in xy, torques about z; 3: all components (fixed at compile time: the 2D step is hot)
   void apply(const contact_pair& p, const double* f_i, const double* torque_i, const double* torque_j,
              double dissipation);
   void allocate();
