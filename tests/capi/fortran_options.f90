@@ -44,6 +44,7 @@ program fortran_options
   if (c%bands /= 4) error stop "the capacity-4 stack is not full"
   print '(a, es24.16)', "Fx after 12 force_relative steps: ", c%tangential_force
 
+  deallocate (state)
   call elfric_engine_destroy(relative)
   call elfric_engine_destroy(least)
   call elfric_law_destroy(law)
