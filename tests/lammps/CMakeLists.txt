@@ -29,6 +29,10 @@ if(Python3_FOUND AND TARGET elfric_cli)
   add_test(NAME lammps.chung_ooi
            COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/chung_ooi_check.py $<TARGET_FILE:elfric_cli>
                    $<TARGET_FILE:elfric_lammps> ${PROJECT_SOURCE_DIR}/lammps/examples/chung_ooi.in)
+  # the same motions with spheres in 3D: the two-component engine, its frame, plane atoms and damping
+  add_test(NAME lammps.chung_ooi_3d
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/chung_ooi_check.py $<TARGET_FILE:elfric_cli>
+                   $<TARGET_FILE:elfric_lammps> ${PROJECT_SOURCE_DIR}/lammps/examples/chung_ooi.in --dimension 3)
 endif()
 if(Python3_FOUND)
   add_test(NAME lammps.restart COMMAND ${Python3_EXECUTABLE} ${check} restart $<TARGET_FILE:elfric_lammps> ${impact_input})

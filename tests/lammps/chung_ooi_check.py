@@ -2,7 +2,7 @@
 # SPDX-License-Identifier: MIT
 """elfric-lammps against `elfric chung-ooi` on tests 1 to 8 of Chung & Ooi (2011).
 
-Usage: chung_ooi_check.py ELFRIC ELFRIC_LAMMPS INPUT [--table] [--steps N] [--points N]
+Usage: chung_ooi_check.py ELFRIC ELFRIC_LAMMPS INPUT [--table] [--steps N] [--points N] [--dimension 2|3]
 
 For each case, `elfric chung-ooi --test T --material M --steps N --points P` gives the scene's CSV
 rows and lammps/examples/chung_ooi.in runs the same bodies, material, velocities, spins, friction
@@ -15,7 +15,9 @@ and the spin R omega/(f v_n); test 7: both spheres' tangential velocity and spin
 against the prescribed e in tests 5 to 8, and fails if a difference exceeds its tolerance
 (TOLERANCES, with the reason for each). --steps N (default 2000) sets the steps per contact
 duration of both, --points P (2, 3, 5, 9 or 17; default 5) the rows of tests 5 to 8 (tests 3 and 4:
-two rows each); --table prints the Markdown table of docs/chung_ooi.md.
+two rows each); --table prints the Markdown table of docs/chung_ooi.md. --dimension 3 runs the same
+motions (all in the xy plane) with spheres in 3D: the two-component engine and its contact frame,
+held to the same tolerances as the scalar engine of --dimension 2 (the default).
 """
 import csv
 import io
@@ -108,7 +110,7 @@ def scene_time_step(E, nu, case, ma, mb, vn, steps):
 
 
 def read_dump(path):
-    """[step][atom id] = (x, y, vx, vy, omegaz, fx, fy) of every dumped step."""
+    """[step][atom id] = (x, y, vx, vy, omegaz, fx, fy, z, vz, fz, omegax, omegay) of every dumped step."""
     frames, lines = [], open(path).read().split("ITEM: TIMESTEP\n")[1:]
     for block in lines:
         body = block.split("ITEM: ATOMS")[1].splitlines()[1:]
@@ -132,7 +134,9 @@ def measure_pair(frames, i, j, ra, rb, dt):
         r = math.hypot(f[j][0] - f[i][0], f[j][1] - f[i][1])
         normal_force.append(-(f[i][5] * (f[j][0] - f[i][0]) + f[i][6] * (f[j][1] - f[i][1])) / r)
     a0, b0, a, b = frames[0][i], frames[0][j], frames[-1][i], frames[-1][j]
-    return {"duration": (end - 1 + overlap[end - 1] / (overlap[end - 1] - overlap[end])) * dt,
+    # every motion and force lies in the xy plane: z, v_z, F_z, omega_x, omega_y stay exactly 0
+    out_of_plane = max(abs(v) for f in frames for atom in (i, j) for v in f[atom][7:12])
+    return {"out_of_plane": out_of_plane, "duration": (end - 1 + overlap[end - 1] / (overlap[end - 1] - overlap[end])) * dt,
             "max_overlap": max(overlap[:end]), "max_force": max(normal_force),
             "e_out": -(a[2] - b[2]) / (a0[2] - b0[2]), "vn_a": a[2], "ut_in": a0[3],
             "vt_a": a[3], "spin_a": ra * a[4], "vt_b": b[3], "spin_b": -rb * b[4],  # contact-point speeds R omega along t
@@ -153,7 +157,7 @@ def run_lammps(lammps, script, values, workdir):
     return frames
 
 
-def lammps_pairs(lammps, script, case, rows, steps, points, workdir):
+def lammps_pairs(lammps, script, case, rows, steps, points, dim, workdir):
     """The measured pairs, one per scene row: tests 5 to 8 all rows in one run (one time step), the
     others one run per row (its own e or normal speed, so its own time step)."""
     E, nu, rho = MATERIALS[case["material"]]
@@ -161,7 +165,7 @@ def lammps_pairs(lammps, script, case, rows, steps, points, workdir):
     ma, mb = (rho * 4.0 / 3.0 * math.pi * r ** 3 for r in (ra, rb))
     common = {"E": E, "nu": nu, "f": case["f"], "tension": case.get("tension", "allow"), "Ra": ra, "Rb": rb,
               "ma": ma, "mb": mb, "vb": vb, "spinb": case.get("spinb", 0), "plane": int(case.get("plane", False)),
-              "steps": int(1.6 * steps)}
+              "steps": int(1.6 * steps), "dim": dim}
     dt = scene_time_step(E, nu, case, ma, mb, va - vb, steps)
     if test == 5:  # the rows' centre speeds v_t = x f v_n, one pair each (utlist), no spin
         uts = [row["vt_over_f_vn"] * case["f"] * va for row in rows]
@@ -203,6 +207,10 @@ def check_sliding(case, row, m):
 
 def compare_row(case, row, m):
     """[(quantity, scene value, LAMMPS value, difference, tolerance)] of one row."""
+    return [("out_of_plane", 0.0, m["out_of_plane"], m["out_of_plane"], 0.0)] + compare_scene(case, row, m)
+
+
+def compare_scene(case, row, m):
     test, e, T = case["test"], case["e"], TOLERANCES
     if test in (1, 2):
         return [(q, row[q], m[q], relative(m[q], row[q]), T[q]) for q in ("duration", "max_overlap", "max_force", "e_out")]
@@ -244,6 +252,10 @@ def main():
     opts = sys.argv[4:]
     steps = int(opts[opts.index("--steps") + 1]) if "--steps" in opts else 2000
     points = int(opts[opts.index("--points") + 1]) if "--points" in opts else 5
+    dim = int(opts[opts.index("--dimension") + 1]) if "--dimension" in opts else 2
+    if dim not in (2, 3):
+        print(f"--dimension {dim}: must be 2 or 3")
+        return 2
     if points < 2 or 16 % (points - 1):
         print(f"--points {points}: must be 2, 3, 5, 9 or 17 (evenly spaced incidences of the 5-degree sweep)")
         return 2
@@ -257,7 +269,7 @@ def main():
                 rows = [r for r in scene_rows(elfric, case, steps, 0) if r["e_in"] in (0.05, 0.5)]
             else:
                 rows = scene_rows(elfric, case, steps, 2 if case["test"] == 4 else points)
-            measured = lammps_pairs(lammps, script, case, rows, steps, points, workdir)
+            measured = lammps_pairs(lammps, script, case, rows, steps, points, dim, workdir)
             worst = {}
             for row, m in zip(rows, measured):
                 for q, s, g, d, tol in compare_row(case, row, m):
