@@ -25,16 +25,22 @@ inline double checksum(force_pair r) noexcept { return r.fz + r.fx; }
 /// contact-step is the iteration time over the contact count. The state array (contacts ×
 /// state size, megabytes for the engine) and the path array (P·L·16 bytes) are not cache-hot.
 /// `Sample` is the path point: `sample`, or the vector section's `vector_sample`.
+/// With `lockstep` every contact follows the first lap from the same offset instead: every
+/// contact takes the same branches as the one before it (the floor of issue 15, measured with
+/// few contacts, so that their states stay in L1).
+/// Contacts of the floor: 8 exact states of at most ~2 kB (the paths' peak) fit a 32 kB L1.
+inline constexpr std::size_t floor_contacts = 8;
+
 template <class Method, class Sample = sample>
 class contact_array {
  public:
   template <class Paths>
-  contact_array(std::shared_ptr<const Method> method, const Paths& paths, std::size_t contacts)
+  contact_array(std::shared_ptr<const Method> method, const Paths& paths, std::size_t contacts, bool lockstep = false)
       : method_(std::move(method)), mask_(paths.length - 1) {
-    const std::size_t p = paths.variants.size();
+    const std::size_t p = lockstep ? 1 : paths.variants.size();
     for (std::size_t c = 0; c < contacts; ++c) {
       lap_.push_back(paths.variants[c % p].data());
-      offset_.push_back(((c / p) * 977) & mask_);
+      offset_.push_back(lockstep ? 0 : ((c / p) * 977) & mask_);
     }
   }
   [[nodiscard]] std::size_t contacts() const noexcept { return lap_.size(); }

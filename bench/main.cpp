@@ -99,6 +99,23 @@ class suite {
         ->Unit(benchmark::kNanosecond);
   }
 
+  /// The floor beside the real loop (issue 15): the same method with `floor_contacts` contacts
+  /// (states in L1) in lockstep on one lap (every contact takes the branches of the one before).
+  template <class Factory>
+  void add_floor(const std::string& name, Factory factory) {
+    for (const path_set& ps : paths_) {
+      auto method = std::make_shared<const std::decay_t<decltype(*factory(ps))>>(*factory(ps));
+      using M = std::decay_t<decltype(*method)>;
+      auto array = std::make_shared<contact_array<M>>(method, ps, floor_contacts, true);
+      const std::string kind(bench::name(ps.kind)), bench_name = fmt::format("floor/{}/{}", name, kind);
+      steps_per_iteration_[bench_name] = static_cast<double>(floor_contacts);
+      floor_target_[bench_name] = {name, kind};
+      benchmark::RegisterBenchmark(bench_name.c_str(), [array](benchmark::State& st) { array->run(st); })
+          ->MinTime(cfg_.min_time)
+          ->Unit(benchmark::kNanosecond);
+    }
+  }
+
   /// Cost against path length: every contact through one whole lap of `length` steps.
   template <class Method>
   void add_length_scaling(const std::string& name, std::shared_ptr<const Method> method, path_kind kind) {
@@ -134,6 +151,7 @@ class suite {
       if (const auto t = target_.find(bench_name); t != target_.end()) table_[t->second.first][t->second.second].ns = ns;
       if (const auto t = length_target_.find(bench_name); t != length_target_.end())
         length_series_[t->second.first][t->second.second].ns = ns;
+      if (const auto t = floor_target_.find(bench_name); t != floor_target_.end()) floor_[t->second.first][t->second.second] = ns;
     }
   }
 
@@ -141,6 +159,7 @@ class suite {
   [[nodiscard]] const std::vector<path_set>& paths() const { return paths_; }
   [[nodiscard]] const std::map<std::string, std::map<std::string, cell>>& table() const { return table_; }
   [[nodiscard]] const std::map<std::string, std::vector<point>>& length_series() const { return length_series_; }
+  [[nodiscard]] const std::map<std::string, std::map<std::string, double>>& floor() const { return floor_; }
 
  private:
   const run_config& cfg_;
@@ -154,6 +173,8 @@ class suite {
   std::map<std::string, double> steps_per_iteration_;
   std::map<std::string, std::pair<std::string, std::string>> target_;
   std::map<std::string, std::pair<std::string, std::size_t>> length_target_;
+  std::map<std::string, std::pair<std::string, std::string>> floor_target_;
+  std::map<std::string, std::map<std::string, double>> floor_;  // method -> path kind -> ns per step
   std::map<std::string, std::map<std::string, cell>> table_;
   std::map<std::string, std::vector<point>> length_series_;
 };
@@ -207,6 +228,10 @@ void register_methods(suite& b, const setting& s) {
   const dem_shortcut dem(s.law, s.f, s.pair.effective_shear_modulus());
   b.add("dem-shortcut", [dem](const path_set&) { return std::make_shared<competitor_method<dem_shortcut>>(dem); });
   b.add("hertz-force", [&s](const path_set&) { return std::make_shared<hertz_force_method>(s.law); });
+  // The floor of issue 15 beside the real loop: the shortcut, capacity 16 and exact.
+  b.add_floor("dem-shortcut", [dem](const path_set&) { return std::make_shared<competitor_method<dem_shortcut>>(dem); });
+  b.add_floor("capacity-16", capacity<16>(s));
+  b.add_floor("exact", dynamic(0, false));
   // Capacity scaling beyond the main table (the impact path fills the stack).
   b.add_on("capacity-64", capacity<64>(s), 1, false);
   b.add_on("capacity-128", capacity<128>(s), 1, false);
@@ -334,7 +359,7 @@ int main(int argc, char** argv) {
 
     report rep{cfg.mode, cfg.length, cfg.variants, cfg.contacts, load_before, load_average(),
                b.methods(), b.table(), b.length_series(), batch, oblique_impacts(s, cfg.mode == "smoke"),
-               vec.results()};
+               vec.results(), b.floor()};
     if (!opt.json.empty()) write_atomically(opt.json, rep.json());
     if (!opt.tsv.empty()) write_atomically(opt.tsv, rep.tsv());
     if (!opt.markdown.empty()) write_atomically(opt.markdown, rep.markdown());

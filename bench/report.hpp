@@ -13,6 +13,7 @@
 #include <fmt/format.h>
 
 #include "batch.hpp"
+#include "fixture.hpp"
 #include "impact_accuracy.hpp"
 #include "json_number.hpp"
 #include "vector_report.hpp"
@@ -76,6 +77,7 @@ struct report {
   std::vector<batch_result> batch;
   impact_accuracy impact;
   vector_results vector;
+  std::map<std::string, std::map<std::string, double>> floor;  ///< method -> path kind -> ns per step (fixture.hpp)
 
   /// Over the paths: mean ns per step (each path has as many steps), the largest bytes and error.
   [[nodiscard]] cell overall(const std::string& m) const {
@@ -118,6 +120,8 @@ struct report {
       out.push_back({"exact <= 3x dem-shortcut", k, ns("exact", k) / ns("dem-shortcut", k), 3, true, true});
       out.push_back({"exact+energy <= 3x dem-shortcut (informative)", k, ns("exact+energy", k) / ns("dem-shortcut", k), 3, true, true});
       out.push_back({"capacity-16 <= 2x dem-shortcut", k, ns("capacity-16", k) / ns("dem-shortcut", k), 2, true, true});
+      out.push_back({"exact <= 5x dem-shortcut (issue 15)", k, ns("exact", k) / ns("dem-shortcut", k), 5, true, true});
+      out.push_back({"capacity-16 <= 4x dem-shortcut (issue 15)", k, ns("capacity-16", k) / ns("dem-shortcut", k), 4, true, true});
       out.push_back({"spring-bed-1000 >= 100x capacity-16, less accurate", k,
                      ns("spring-bed-1000", k) / ns("capacity-16", k), 100, false,
                      err("spring-bed-1000") > err("capacity-16")});
@@ -197,7 +201,7 @@ struct report {
       o += fmt::format("    {{\"method\": \"{}\", \"max_abs_error\": {}, \"psi_out\": [{}]}}{}\n", r.method,
                        num(r.max_error), join(r.psi_out), i + 1 < impact.rows().size() ? "," : "");
     }
-    o += "  ]},\n" + vector.json() + "\n}\n";
+    o += "  ]},\n" + floor_json() + vector.json() + "\n}\n";
     return o;
   }
 
@@ -222,7 +226,7 @@ struct report {
                        p.at("walk").max_error, p.at("impact").max_error, p.at("fretting").max_error,
                        pareto(m) ? "yes" : "");
     }
-    return o + "\nTwo tangential components (the vector section):\n\n" + vector.markdown();
+    return o + "\n" + floor_markdown() + "\nTwo tangential components (the vector section):\n\n" + vector.markdown();
   }
 
   [[nodiscard]] std::string summary() const {
@@ -236,10 +240,49 @@ struct report {
     o += fmt::format("oblique impact (chi = {:.4f}, psi_in {} ... {}): max |psi_out - exact|\n", impact.chi(),
                      impact.psi_in().front(), impact.psi_in().back());
     for (const auto& r : impact.rows()) o += fmt::format("  {:<22} {:.3g}\n", r.method, r.max_error);
+    for (const auto& [m, per] : floor)
+      o += fmt::format("floor {:<14} {:.1f} ns/step over the paths (real loop {:.1f})\n", m, mean(per), ns(m));
     return o + vector.summary();
   }
 
  private:
+  static double mean(const std::map<std::string, double>& per) {
+    double sum = 0;
+    for (const auto& [kind, v] : per) sum += v / static_cast<double>(per.size());
+    return sum;
+  }
+  /// The floor beside the real loop, and both as ratios to the shortcut measured the same way.
+  [[nodiscard]] std::string floor_json() const {
+    std::string o = fmt::format("  \"floor\": {{\"contacts\": {}, \"lockstep\": true, \"methods\": [\n", floor_contacts);
+    std::size_t n = 0;
+    for (const auto& [m, per] : floor) {
+      o += fmt::format("    {{\"method\": \"{}\", \"paths\": {{", m);
+      bool first = true;
+      for (const auto& [kind, v] : per) {
+        o += fmt::format("{}\"{}\": {{\"ns_per_step\": {}, \"real_ns_per_step\": {}, \"real_over_floor\": {}, "
+                         "\"over_shortcut_floor\": {}}}",
+                         first ? "" : ", ", kind, num(v), num(ns(m, kind)), num(ns(m, kind) / v),
+                         num(v / floor_of("dem-shortcut", kind)));
+        first = false;
+      }
+      o += fmt::format("}}}}{}\n", ++n < floor.size() ? "," : "");
+    }
+    return o + "  ]},\n";
+  }
+  [[nodiscard]] std::string floor_markdown() const {
+    std::string o = fmt::format("The floor ({} contacts in lockstep on one lap: states in L1, predictable branches):\n\n"
+                                "| method | path | real loop ns | floor ns | real / floor | real / shortcut | floor / shortcut floor |\n"
+                                "| --- | --- | ---: | ---: | ---: | ---: | ---: |\n", floor_contacts);
+    for (const auto& [m, per] : floor)
+      for (const auto& [kind, v] : per)
+        o += fmt::format("| {} | {} | {:.1f} | {:.1f} | {:.2f} | {:.2f} | {:.2f} |\n", m, kind, ns(m, kind), v, ns(m, kind) / v,
+                         ns(m, kind) / ns("dem-shortcut", kind), v / floor_of("dem-shortcut", kind));
+    return o;
+  }
+  [[nodiscard]] double floor_of(const std::string& m, const std::string& kind) const {
+    const auto it = floor.find(m);
+    return it == floor.end() || !it->second.count(kind) ? nan : it->second.at(kind);
+  }
   static std::string join(const std::vector<double>& v) {
     std::string s;
     for (std::size_t i = 0; i < v.size(); ++i) s += (i ? ", " : "") + num(v[i]);
