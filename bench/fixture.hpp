@@ -70,12 +70,14 @@ class contact_array {
     warm_up();
     for (auto _ : st) benchmark::DoNotOptimize(step_all());
   }
-  void warm_up() {
+  /// `limit`: the profile passes a whole lap's worth, since under valgrind 50 ms is a few steps
+  /// and the dynamic states would still be growing (allocating) in the profiled steps.
+  void warm_up(std::chrono::milliseconds limit = std::chrono::milliseconds(50)) {
     if (warm_) return;
     const auto start = std::chrono::steady_clock::now();
     for (std::size_t i = 0; i <= mask_; ++i) {
       benchmark::DoNotOptimize(step_all());
-      if (std::chrono::steady_clock::now() - start > std::chrono::milliseconds(50)) break;
+      if (std::chrono::steady_clock::now() - start > limit) break;
     }
     warm_ = true;
   }

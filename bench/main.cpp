@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
 // elfric-bench: the speed–accuracy trade of the history engine against what DEM codes use instead (issue 7).
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -90,13 +91,7 @@ class suite {
       cell.max_error_vs_peak = a.max_error_vs_peak;
       cell.bytes = static_cast<double>(a.peak_bytes);
     });
-    profiles_[bench_name] = [array](std::size_t steps) {
-      array->warm_up();
-      benchmark::DoNotOptimize(array->profile(steps));
-    };
-    benchmark::RegisterBenchmark(bench_name.c_str(), [array](benchmark::State& st) { array->run(st); })
-        ->MinTime(cfg_.min_time)
-        ->Unit(benchmark::kNanosecond);
+    register_array(bench_name, array);
   }
 
   /// The floor beside the real loop (issue 15): the same method with `floor_contacts` contacts
@@ -110,10 +105,19 @@ class suite {
       const std::string kind(bench::name(ps.kind)), bench_name = fmt::format("floor/{}/{}", name, kind);
       steps_per_iteration_[bench_name] = static_cast<double>(floor_contacts);
       floor_target_[bench_name] = {name, kind};
-      benchmark::RegisterBenchmark(bench_name.c_str(), [array](benchmark::State& st) { array->run(st); })
-          ->MinTime(cfg_.min_time)
-          ->Unit(benchmark::kNanosecond);
+      register_array(bench_name, array);
     }
+  }
+  /// A contact array as a Google Benchmark and as a --profile target.
+  template <class Array>
+  void register_array(const std::string& bench_name, std::shared_ptr<Array> array) {
+    profiles_[bench_name] = [array](std::size_t steps) {
+      array->warm_up(std::chrono::hours(1));  // the whole lap
+      benchmark::DoNotOptimize(array->profile(steps));
+    };
+    benchmark::RegisterBenchmark(bench_name.c_str(), [array](benchmark::State& st) { array->run(st); })
+        ->MinTime(cfg_.min_time)
+        ->Unit(benchmark::kNanosecond);
   }
 
   /// Cost against path length: every contact through one whole lap of `length` steps.
