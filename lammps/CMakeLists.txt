@@ -20,7 +20,7 @@ endif()
 message(STATUS "elfric-lammps: LAMMPS ${LAMMPS_VERSION} with headers from ${ELFRIC_LAMMPS_HEADERS}")
 
 # The LAMMPS side only: LAMMPS's headers and its bundled fmt 7 (found first on the include path).
-add_executable(elfric_lammps main.cpp pair_elfric.cpp)
+add_executable(elfric_lammps main.cpp pair_elfric.cpp fix_elfric_history.cpp)
 set_target_properties(elfric_lammps PROPERTIES OUTPUT_NAME elfric-lammps)
 target_include_directories(elfric_lammps BEFORE PRIVATE ${ELFRIC_LAMMPS_HEADERS})
 target_link_libraries(elfric_lammps PRIVATE elfric_lammps_contact LAMMPS::lammps)

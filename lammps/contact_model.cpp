@@ -6,6 +6,7 @@
 #include <new>
 #include <stdexcept>
 #include <type_traits>
+#include <vector>
 
 #include <fmt/format.h>
 
@@ -30,7 +31,8 @@ auto with_capacity(int capacity, Run&& run) {
     case 16: return run(std::type_identity<Slot<16>>{});
     case 32: return run(std::type_identity<Slot<32>>{});
     case 64: return run(std::type_identity<Slot<64>>{});
-    default: throw std::invalid_argument(fmt::format("capacity = {} must be one of 4, 8, 16, 32, 64", capacity));
+    default:
+      throw std::invalid_argument(fmt::format("capacity = {} must be one of 4, 8, 16, 32, 64 or exact", capacity));
   }
 }
 
@@ -138,7 +140,15 @@ double normal_force(const contact_material& m, double relative_radius, double ze
   return tsuji_normal_force(d, elastic, tsuji_viscosity(d, normal_mass, stiffness, zeta) * approach_rate);
 }
 
+int parse_capacity(const std::string& word) {
+  if (word == "exact") return exact_capacity;
+  for (const int n : {4, 8, 16, 32, 64})
+    if (word == std::to_string(n)) return n;
+  throw std::invalid_argument(fmt::format("capacity = '{}' must be one of 4, 8, 16, 32, 64 or exact", word));
+}
+
 std::size_t state_doubles(int capacity) {
+  if (capacity == exact_capacity) return 1;  // the handle
   return with_capacity<scalar_slot>(capacity, [](auto slot) { return doubles_of(slot); });
 }
 
@@ -166,9 +176,152 @@ contact_report report_contact(const contact_material& m, double relative_radius,
   });
 }
 
+// ---- 2D exact memory --------------------------------------------------------------------------
+
+/// The rank's exact states by handle (index + 1). A released state goes on the free list with
+/// its band vector's capacity, and the next contact reuses it.
+struct exact_store::impl {
+  std::vector<dynamic_state> states;
+  std::vector<char> live;     // handed out and not released
+  std::vector<char> claimed;  // in the present sweep
+  std::vector<std::size_t> free;
+  dynamic_state scratch;  // setup steps
+
+  std::size_t index(double handle) const {
+    const double k = handle - 1;
+    if (!(k >= 0 && k < static_cast<double>(states.size())) || k != std::floor(k) ||
+        !live[static_cast<std::size_t>(k)])
+      throw std::invalid_argument(fmt::format("exact memory: handle {} is not a state of this rank", handle));
+    return static_cast<std::size_t>(k);
+  }
+  std::size_t take() {
+    if (free.empty()) {
+      states.emplace_back();
+      live.push_back(0);
+      claimed.push_back(0);
+      free.push_back(states.size() - 1);
+    }
+    const std::size_t k = free.back();
+    free.pop_back();
+    live[k] = 1;
+    return k;
+  }
+};
+
+namespace {
+/// A virgin state that keeps the band storage of what was there.
+void make_virgin(dynamic_state& st) noexcept {
+  dynamic_bands keep = std::move(st.bands);
+  keep.clear();
+  st = dynamic_state{};
+  st.bands = std::move(keep);
+}
+double handle_of(std::size_t index) noexcept { return static_cast<double>(index + 1); }
+}  // namespace
+
+exact_store::exact_store() : impl_(std::make_unique<impl>()) {}
+exact_store::~exact_store() = default;
+
+double exact_store::acquire() {
+  const std::size_t k = impl_->take();
+  make_virgin(impl_->states[k]);
+  return handle_of(k);
+}
+
+void exact_store::release(double handle) {
+  const std::size_t k = impl_->index(handle);
+  impl_->live[k] = 0;
+  impl_->free.push_back(k);
+}
+
+double exact_store::clone(double handle) {
+  const std::size_t from = impl_->index(handle), to = impl_->take();
+  impl_->states[to] = impl_->states[from];  // copy-assignment reuses the target's capacity
+  return handle_of(to);
+}
+
+std::size_t exact_store::packed_doubles(double handle) const {
+  return packed_doubles_of(impl_->states[impl_->index(handle)].bands.size());
+}
+
+std::size_t exact_store::pack(double handle, double* out) const {
+  const dynamic_state& st = impl_->states[impl_->index(handle)];
+  std::size_t m = 0;
+  for (const double v : {static_cast<double>(st.bands.size()), st.lambda, st.xi, st.tangential_force, st.error_bound,
+                         st.dissipation, st.top_width, st.top_span, st.slip_error})
+    out[m++] = v;
+  for (std::size_t j = 0; j < st.bands.size(); ++j) {
+    const band& b = st.bands[j];
+    for (const double v : {b.level, b.weight, b.force_span, b.force_below, b.merge_error}) out[m++] = v;
+  }
+  return m;
+}
+
+double exact_store::unpack(const double* in, std::size_t* used) {
+  const double n = in[0];
+  if (!(n >= 0 && n < 1e9) || n != std::floor(n))
+    throw std::invalid_argument(fmt::format("exact memory: {} is not a band count (not a packed state)", n));
+  const std::size_t bands = static_cast<std::size_t>(n);
+  const std::size_t k = impl_->take();
+  dynamic_state& st = impl_->states[k];
+  make_virgin(st);
+  st.lambda = in[1], st.xi = in[2], st.tangential_force = in[3], st.error_bound = in[4];
+  st.dissipation = in[5], st.top_width = in[6], st.top_span = in[7], st.slip_error = in[8];
+  const double* b = in + 9;
+  for (std::size_t j = 0; j < bands; ++j, b += 5) st.bands.push_back(band{b[0], b[1], b[2], b[3], b[4]});
+  *used = packed_doubles_of(bands);
+  return handle_of(k);
+}
+
+void exact_store::begin_sweep() { impl_->claimed.assign(impl_->states.size(), 0); }
+
+bool exact_store::claim(double handle) {
+  const std::size_t k = impl_->index(handle);
+  if (impl_->claimed[k]) return false;
+  impl_->claimed[k] = 1;
+  return true;
+}
+
+void exact_store::end_sweep() {
+  // claimed may be shorter than states: clones made during the sweep are claimed by their maker.
+  for (std::size_t k = 0; k < impl_->claimed.size(); ++k)
+    if (impl_->live[k] && !impl_->claimed[k]) release(handle_of(k));
+}
+
+std::size_t exact_store::states() const noexcept { return impl_->states.size(); }
+
+std::size_t exact_store::bytes() const noexcept {
+  std::size_t total = 0;
+  for (const auto& st : impl_->states) total += sizeof(st) + st.bands.size() * sizeof(band);
+  return total;
+}
+
+contact_force step_exact(const contact_material& m, double relative_radius, exact_store& store, double handle,
+                         double zeta, double xi_increment, bool scratch) {
+  exact_store::impl& pool = store.pool();
+  dynamic_state* st = &pool.states[pool.index(handle)];
+  if (scratch) st = &(pool.scratch = *st);
+  const auto law = engine(m, relative_radius);
+  const double before = st->dissipation;
+  law.step(*st, zeta, st->xi + xi_increment);
+  return contact_force{law.normal_force(*st), st->tangential_force, st->dissipation - before};
+}
+
+contact_report report_exact(const contact_material& m, double relative_radius, const exact_store& store,
+                            double handle) {
+  const exact_store::impl& pool = store.pool();
+  const dynamic_state& st = pool.states[pool.index(handle)];
+  const auto zone = engine(m, relative_radius).slip(st);
+  return contact_report{st.tangential_force, zone.stick_level, static_cast<double>(st.bands.size()), st.dissipation,
+                        st.error_bound};
+}
+
 // ---- 3D --------------------------------------------------------------------------------------
 
 std::size_t state_doubles_3d(int capacity) {
+  if (capacity == exact_capacity)
+    throw std::invalid_argument("capacity exact is available in dimension 2 only: the 3D contact keeps its "
+                                "two-component memory and frame in fixed slots (use capacity 64)");
   return with_capacity<vector_slot>(capacity, [](auto slot) { return doubles_of(slot); });
 }
 

@@ -6,6 +6,7 @@
 // header is all the pair style sees of elfric, and contact_model.cpp is all that includes elfric.
 #pragma once
 #include <cstddef>
+#include <memory>
 #include <string>
 
 namespace elfric::lammps {
@@ -17,13 +18,20 @@ struct contact_material {
   double effective_modulus;  ///< E* = E/(2(1 − ν²)) of two equal bodies, E/(1 − ν²) against a rigid plane
   double friction;           ///< f
   double kappa;              ///< compliance ratio κ (default (2 − ν)/(2(1 − ν)) of the bodies)
-  int capacity;              ///< bands kept per contact: 4, 8, 16, 32 or 64
+  int capacity;              ///< bands kept per contact: 4, 8, 16, 32 or 64; exact_capacity: unbounded
   bool track_dissipation;    ///< the engine's exact friction work per step (about 2x the cost of a step)
   double restitution = 1;    ///< the prescribed normal restitution e (1: elastic, no damping)
   double damping_alpha = 0;  ///< Tsuji's α for e, from elfric's exact e(α) (models/restitution.hpp)
   bool clip_tension = false;  ///< the total normal force is max(0, F_e + F_d)
   int plane_type = 0;         ///< the host's type whose atoms are rigid planes in this pair (0: none)
 };
+
+/// `capacity exact`: unbounded memory that never merges (2D only: the scalar engine's dynamic_state).
+constexpr int exact_capacity = 0;
+
+/// The value of `capacity`: "4", "8", "16", "32", "64" or "exact" (exact_capacity). Throws
+/// std::invalid_argument naming the value otherwise.
+int parse_capacity(const std::string& word);
 
 /// Equal bodies (E, ν), or with against_plane a body (E, ν) against a rigid plane: E* and κ from
 /// elfric's material model (contact_pair::equal or ::rigid); κ overridden when kappa > 0.
@@ -43,7 +51,8 @@ void set_restitution(contact_material& m, double restitution, bool clip_tension)
 double normal_force(const contact_material& m, double relative_radius, double zeta, double elastic,
                     double normal_mass, double approach_rate) noexcept;
 
-/// Doubles a contact's state occupies in the host's per-contact storage (sizeof rounded up).
+/// Doubles a contact's state occupies in the host's per-contact storage (sizeof rounded up;
+/// exact_capacity: one, the handle of the state in an exact_store).
 std::size_t state_doubles(int capacity);
 
 /// Writes a virgin state (no contact, no memory) into `slot` (state_doubles(capacity) doubles).
@@ -98,11 +107,71 @@ struct contact_force_3d {
 contact_force_3d step_contact_3d(const contact_material& m, double relative_radius, double* slot, double zeta,
                                  const contact_motion& motion);
 
+// ---- 2D exact memory (capacity exact): states of variable size, held by handle ----
+//
+// LAMMPS's per-contact storage is a fixed number of doubles, so an exact contact keeps only a
+// handle there (one double, > 0); the state itself (elfric's dynamic_state) lives in the rank's
+// exact_store. Whenever the contact crosses a rank boundary or goes to a restart file the host
+// packs the state into doubles (pack) and creates a new one from them on the other side (unpack):
+//   [n, λ, ξ, F_x, error bound, dissipation, top width, top span, slip error,
+//    n × (level, weight, force span, force below, merge error)]: 9 + 5n doubles.
+// A released state keeps its band storage for the next contact, so a warmed-up rank does not
+// allocate per step (nor, once its pool is large enough, per contact).
+
+/// Doubles of one packed exact state of `bands` bands.
+constexpr std::size_t packed_doubles_of(std::size_t bands) noexcept { return 9 + 5 * bands; }
+
+class exact_store {
+ public:
+  exact_store();
+  ~exact_store();
+  exact_store(const exact_store&) = delete;
+  exact_store& operator=(const exact_store&) = delete;
+
+  /// A virgin state (no contact, no memory).
+  double acquire();
+  /// The state is free for reuse; the handle must not be used again.
+  void release(double handle);
+  /// A new state equal to that of `handle`.
+  double clone(double handle);
+  /// Doubles pack(handle, ...) writes.
+  std::size_t packed_doubles(double handle) const;
+  /// Writes the state into out (packed_doubles(handle) doubles); returns their number.
+  std::size_t pack(double handle, double* out) const;
+  /// A new state read from in (a pack's doubles); *used is set to their number. Throws
+  /// std::invalid_argument for doubles that are not a packed state.
+  double unpack(const double* in, std::size_t* used);
+  /// The sweep after the host rebuilt its contact lists: claim every live handle (false when
+  /// it is claimed a second time: the caller clones it, so that no two contacts share a state),
+  /// then end_sweep releases every state nobody claimed.
+  void begin_sweep();
+  bool claim(double handle);
+  void end_sweep();
+  /// States held (live or free for reuse) and the bytes their band storage occupies.
+  std::size_t states() const noexcept;
+  std::size_t bytes() const noexcept;
+
+  struct impl;  // defined in contact_model.cpp (elfric's dynamic_state)
+  impl& pool() noexcept { return *impl_; }
+  const impl& pool() const noexcept { return *impl_; }
+
+ private:
+  std::unique_ptr<impl> impl_;
+};
+
+/// step_contact on the exact state `handle` of `store`; with scratch, on a copy of it (the
+/// host's setup force calls, which must not move the memory). Throws std::invalid_argument for a
+/// handle the store does not hold.
+contact_force step_exact(const contact_material& m, double relative_radius, exact_store& store, double handle,
+                         double zeta, double xi_increment, bool scratch = false);
+
 /// What the compute reports for one contact.
 struct contact_report {
   double tangential_force, stick_level, bands, dissipation, error_bound;
 };
 contact_report report_contact(const contact_material& m, double relative_radius, const double* slot) noexcept;
+/// A 2D exact contact (its error bound is 0: the memory never merges).
+contact_report report_exact(const contact_material& m, double relative_radius, const exact_store& store, double handle);
 /// A 3D contact: |F|, bands, dissipation; the vector engine keeps neither a stick level nor a
 /// merge error bound, and both are reported as −1 (not available).
 contact_report report_contact_3d(const contact_material& m, const double* slot) noexcept;

@@ -18,6 +18,7 @@ int main(int argc, char** argv) {
   auto* lmp = new LAMMPS_NS::LAMMPS(argc, argv, MPI_COMM_WORLD);
   (*lmp->force->pair_map)["elfric"] = &LAMMPS_NS::PairElfric::create;
   (*lmp->modify->fix_map)["elfric/history"] = &LAMMPS_NS::FixElfricHistory::create;
+  (*lmp->modify->fix_map)["elfric/history/exact"] = &LAMMPS_NS::FixElfricHistory::create;
   lmp->input->file();
   delete lmp;
   MPI_Finalize();

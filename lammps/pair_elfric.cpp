@@ -90,14 +90,14 @@ el::contact_material& PairElfric::material(int i, int j) {
   return materials_[static_cast<std::size_t>(i * (atom->ntypes + 1) + j)];
 }
 
-// pair_style elfric [capacity N] [dissipation yes|no] [exchange yes|no]
+// pair_style elfric [capacity N|exact] [dissipation yes|no] [exchange yes|no]
 void PairElfric::settings(int narg, char** arg) {
   capacity_ = 16;
   exchange_ = dissipation_ = true;
   for (int iarg = 0; iarg < narg; iarg += 2) {
     const bool is_switch = strcmp(arg[iarg], "exchange") == 0 || strcmp(arg[iarg], "dissipation") == 0;
     if (iarg + 1 >= narg || (!is_switch && strcmp(arg[iarg], "capacity") != 0))
-      error->all(FLERR, "pair_style elfric: expected 'capacity N', 'dissipation yes|no' or 'exchange yes|no', got '{}'",
+      error->all(FLERR, "pair_style elfric: expected 'capacity N|exact', 'dissipation yes|no' or 'exchange yes|no', got '{}'",
                  arg[iarg]);
     if (is_switch) {
       if (strcmp(arg[iarg + 1], "yes") != 0 && strcmp(arg[iarg + 1], "no") != 0)
@@ -105,9 +105,8 @@ void PairElfric::settings(int narg, char** arg) {
       (strcmp(arg[iarg], "exchange") == 0 ? exchange_ : dissipation_) = strcmp(arg[iarg + 1], "yes") == 0;
       continue;
     }
-    capacity_ = utils::inumeric(FLERR, arg[iarg + 1], false, lmp);
     try {
-      el::state_doubles(capacity_);
+      capacity_ = el::parse_capacity(arg[iarg + 1]);
     } catch (const std::invalid_argument& e) {
       error->all(FLERR, "pair_style elfric: {}", e.what());
     }
@@ -185,7 +184,12 @@ void PairElfric::init_style() {
         error->all(FLERR, "pair_style elfric: settings changed after pair_coeff {} {}: repeat the pair_coeff", i, j);
 
   check_planes();
-  state_size_ = static_cast<int>(three_d_ ? el::state_doubles_3d(capacity_) : el::state_doubles(capacity_));
+  try {
+    state_size_ = static_cast<int>(three_d_ ? el::state_doubles_3d(capacity_) : el::state_doubles(capacity_));
+  } catch (const std::invalid_argument& e) {
+    error->all(FLERR, "pair_style elfric: {}", e.what());
+  }
+  const bool exact = capacity_ == el::exact_capacity;
   scratch_.assign(static_cast<std::size_t>(state_size_), 0.0);
   const int request = neighbor->request(this, instance_me);
   neighbor->requests[request]->size = 1;
@@ -194,9 +198,13 @@ void PairElfric::init_style() {
 
   if (history_ == nullptr)
     history_ = static_cast<FixElfricHistory*>(modify->replace_fix(
-        kDummyId, std::string(kHistoryId) + " all elfric/history " + std::to_string(state_size_), 1));
+        kDummyId, std::string(kHistoryId) + (exact ? " all elfric/history/exact " : " all elfric/history ") +
+                      std::to_string(state_size_), 1));
   history_->pair = this;
   history_->forget_on_migration = !exchange_;
+  exact_ = history_->exact();
+  if ((exact_ != nullptr) != exact)
+    error->all(FLERR, "pair_style elfric: capacity changed between runs: define the pair style again");
 }
 
 // A plane's atoms must not move: the contact takes the other body's mass alone (as pair granular
@@ -265,6 +273,7 @@ void PairElfric::compute(int eflag, int vflag) {
       const double radsum = radius[i] + radius[j];
       double* state = &states[state_size_ * jj];
       if (!(rsq < radsum * radsum)) {
+        if (touch[jj] && exact_) release_exact(state);
         touch[jj] = 0;  // apart: the memory is gone (the engine would clear it too)
         continue;
       }
@@ -310,14 +319,15 @@ inline double* PairElfric::working(double* state, bool advance) {
   double** omega = atom->omega;
   const double* radius = atom->radius;
   const int i = p.i, j = p.j;
-  if (p.fresh) el::reset_state(m, state);
-  double* target = working(state, advance);
+  if (p.fresh && !exact_) el::reset_state(m, state);
   const double r = p.r, nx = p.del[0] / r, ny = p.del[1] / r, tx = -ny, ty = nx;
   const double vt = (v[i][0] - v[j][0]) * tx + (v[i][1] - v[j][1]) * ty -
                     (radius[i] * omega[i][2] + radius[j] * omega[j][2]);
   const contact_bodies bodies = bodies_of(i, j, m);
   const double radsum = radius[i] + radius[j];
-  const auto force_on = el::step_contact(m, bodies.relative_radius, target, radsum - r, advance ? vt * dt_ : 0.0);
+  const double zeta = radsum - r, dxi = advance ? vt * dt_ : 0.0;
+  const auto force_on = exact_ ? step_exact(p, m, bodies.relative_radius, state, zeta, dxi, advance)
+                               : el::step_contact(m, bodies.relative_radius, working(state, advance), zeta, dxi);
   // Tsuji's damping with the approach rate at the half-step velocities (those LAMMPS's
   // granular styles use too).
   const double approach = -((v[i][0] - v[j][0]) * nx + (v[i][1] - v[j][1]) * ny);
@@ -363,6 +373,38 @@ inline void PairElfric::contact_3d(const contact_pair& p, const el::contact_mate
   apply<3>(p, f_i, torque_i, torque_j, out.dissipation);
 }
 
+// capacity exact: the slot holds the handle of the contact's state in the rank's exact store; a
+// new contact takes a virgin state, a separating one gives it back (its bands' storage is reused).
+el::contact_force PairElfric::step_exact(const contact_pair& p, const el::contact_material& m, double relative_radius,
+                                         double* state, double zeta, double xi_increment, bool advance) {
+  try {
+    if (p.fresh) state[0] = exact_->acquire();
+    return el::step_exact(m, relative_radius, *exact_, state[0], zeta, xi_increment, !advance);
+  } catch (const std::exception& e) {
+    error->one(FLERR, "pair_style elfric: contact of atoms {} and {}: {}", atom->tag[p.i], atom->tag[p.j], e.what());
+  }
+  return {};
+}
+
+void PairElfric::release_exact(double* state) {
+  try {
+    exact_->release(state[0]);
+  } catch (const std::exception& e) {
+    error->one(FLERR, "pair_style elfric: {}", e.what());
+  }
+  state[0] = 0;
+}
+
+el::contact_report PairElfric::report_2d(int i, int j, const el::contact_material& m, const double* state) {
+  const double radius = bodies_of(i, j, m).relative_radius;
+  try {
+    return exact_ ? el::report_exact(m, radius, *exact_, state[0]) : el::report_contact(m, radius, state);
+  } catch (const std::exception& e) {
+    error->one(FLERR, "pair_style elfric: contact of atoms {} and {}: {}", atom->tag[i], atom->tag[j], e.what());
+  }
+  return {};
+}
+
 // The state of contact (i, j): stored with whichever atom's list holds the pair.
 const double* PairElfric::history_of(int i, int j) const {
   for (int pass = 0; pass < 2; ++pass, std::swap(i, j)) {
@@ -383,7 +425,7 @@ double PairElfric::single(int i, int j, int itype, int jtype, double rsq, double
   const double* state = rsq < radsum * radsum ? history_of(i, j) : nullptr;
   if (!state) return 0;
   const el::contact_material& m = material(itype, jtype);
-  const auto rep = three_d_ ? el::report_contact_3d(m, state) : el::report_contact(m, bodies_of(i, j, m).relative_radius, state);
+  const auto rep = three_d_ ? el::report_contact_3d(m, state) : report_2d(i, j, m, state);
   svector[FX] = rep.tangential_force;
   svector[STICK_LEVEL] = rep.stick_level;
   svector[BANDS] = rep.bands;
@@ -405,7 +447,9 @@ void PairElfric::read_restart_settings(FILE* fp) {
   exchange_ = settings[2] != 0;
 }
 
+// LAMMPS calls only write_restart/read_restart: the settings (capacity, dissipation, exchange) go first.
 void PairElfric::write_restart(FILE* fp) {
+  write_restart_settings(fp);
   for (int i = 1; i <= atom->ntypes; i++)
     for (int j = i; j <= atom->ntypes; j++) {
       fwrite(&setflag[i][j], sizeof(int), 1, fp);
@@ -414,6 +458,7 @@ void PairElfric::write_restart(FILE* fp) {
 }
 
 void PairElfric::read_restart(FILE* fp) {
+  read_restart_settings(fp);
   allocate();
   for (int i = 1; i <= atom->ntypes; i++)
     for (int j = i; j <= atom->ntypes; j++) {

@@ -1,7 +1,7 @@
 # SPDX-License-Identifier: MIT
 # elfric-lammps (issue 14): the oblique impact against elfric's scene (2D, and 3D with the plane of
-# impact turned), Chung & Ooi's two-sphere tests against `elfric chung-ooi` (issue 16), 2 MPI ranks
-# against 1 (with its negative control) and write_restart/read_restart in 2D and 3D, the refusals: Release build only
+# impact turned; 2D also with capacity exact), Chung & Ooi's two-sphere tests against `elfric chung-ooi` (issue 16), 2 MPI ranks
+# against 1 (with its negative control) and write_restart/read_restart in 2D (fixed and exact memory) and 3D, the refusals: Release build only
 # (elfric-lammps is not built with sanitizers). The elfric side (contact_model) in every build.
 add_executable(elfric_lammps_contact_tests test_contact_model.cpp)
 target_link_libraries(elfric_lammps_contact_tests PRIVATE elfric_lammps_contact elfric::elfric Catch2::Catch2WithMain)
@@ -21,6 +21,9 @@ set(check ${CMAKE_CURRENT_SOURCE_DIR}/impact_check.py)
 if(Python3_FOUND AND TARGET elfric_cli)
   add_test(NAME lammps.impact_scene
            COMMAND ${Python3_EXECUTABLE} ${check} scene $<TARGET_FILE:elfric_cli> $<TARGET_FILE:elfric_lammps> ${impact_input})
+  # capacity exact against the scene with exact memory; capacity 4 must merge where exact does not
+  add_test(NAME lammps.exact_scene
+           COMMAND ${Python3_EXECUTABLE} ${check} exact $<TARGET_FILE:elfric_cli> $<TARGET_FILE:elfric_lammps> ${impact_input})
   add_test(NAME lammps.impact_scene_3d
            COMMAND ${Python3_EXECUTABLE} ${check} scene3d $<TARGET_FILE:elfric_cli> $<TARGET_FILE:elfric_lammps> ${impact_3d_input})
 endif()
@@ -32,12 +35,16 @@ if(Python3_FOUND AND TARGET elfric_cli)
 endif()
 if(Python3_FOUND)
   add_test(NAME lammps.restart COMMAND ${Python3_EXECUTABLE} ${check} restart $<TARGET_FILE:elfric_lammps> ${impact_input})
+  add_test(NAME lammps.restart_exact
+           COMMAND ${Python3_EXECUTABLE} ${check} restart $<TARGET_FILE:elfric_lammps> ${impact_input} capacity=exact)
   add_test(NAME lammps.restart_3d
            COMMAND ${Python3_EXECUTABLE} ${check} restart $<TARGET_FILE:elfric_lammps> ${impact_3d_input} ${turned})
 endif()
 if(Python3_FOUND AND ELFRIC_MPIRUN)
   add_test(NAME lammps.mpi_two_ranks
            COMMAND ${Python3_EXECUTABLE} ${check} mpi $<TARGET_FILE:elfric_lammps> ${impact_input} ${ELFRIC_MPIRUN})
+  add_test(NAME lammps.mpi_two_ranks_exact
+           COMMAND ${Python3_EXECUTABLE} ${check} mpi $<TARGET_FILE:elfric_lammps> ${impact_input} ${ELFRIC_MPIRUN} capacity=exact)
   add_test(NAME lammps.mpi_two_ranks_3d
            COMMAND ${Python3_EXECUTABLE} ${check} mpi $<TARGET_FILE:elfric_lammps> ${impact_3d_input} ${ELFRIC_MPIRUN} ${turned})
 endif()

@@ -4,6 +4,7 @@
 
 Usage: impact_check.py scene ELFRIC ELFRIC_LAMMPS INPUT [--table]
        impact_check.py scene3d ELFRIC ELFRIC_LAMMPS INPUT_3D
+       impact_check.py exact ELFRIC ELFRIC_LAMMPS INPUT
        impact_check.py mpi ELFRIC_LAMMPS INPUT MPIRUN [NAME=VALUE ...]
        impact_check.py restart ELFRIC_LAMMPS INPUT [NAME=VALUE ...]
 scene: runs `elfric impact --bodies equal` (two equal steel spheres, Hertz, f = 0.3, capacity 16) and
@@ -16,6 +17,10 @@ memory is exact), the xz plane and a plane of impact turned in 3D (a = (1, 2, 2)
 d = (2, 1, -2)/3) each against the scene with exact memory, and against each other (objectivity),
 to 1e-6; and prints, without a tolerance, how far the turned plane moves psi_out at capacity 16
 (where round-off decides which bands merge).
+exact: impact.in with `capacity exact` against the scene with exact memory (`--capacity 0`), to
+1e-6; at capacity 4 the same input must differ from that scene by more than 1e-6 (its memory
+merges); and the contacts at step 1500 (compute pair/local): with exact memory every error bound
+0 and some contact holding more than 4 bands, at capacity 4 some error bound > 0.
 mpi: the pairs drift across the ranks' boundary in mid-contact (drift 2); with newton_pair on and
 off, 2 ranks must give the
 1-rank result to round-off (1e-12 in psi_out), and 2 ranks without the exchange of the memory
@@ -121,6 +126,39 @@ def check_scene_3d(elfric, lammps, script):
     return 0 if ok else 1
 
 
+def contacts_at(lammps, script, capacity, workdir, step=1500):
+    """(bands, error bound) of every contact listed at `step` by impact.in's compute pair/local."""
+    out = os.path.join(workdir, "impact.out")
+    lammps_psi_out(lammps, script, DT, "elfric", workdir, extra=["-var", "capacity", capacity, "-var", "contacts", "yes"])
+    lines = open(out + ".contacts").read().split("\n")
+    start = next(k for k, line in enumerate(lines) if line.startswith("ITEM: TIMESTEP") and int(lines[k + 1]) == step)
+    count = int(lines[start + 3])
+    rows = [line.split() for line in lines[start + 9:start + 9 + count]]
+    return [(float(r[1]), float(r[2])) for r in rows]
+
+
+def check_exact(elfric, lammps, script):
+    ok = True
+    with tempfile.TemporaryDirectory() as workdir:
+        exact = lammps_psi_out(lammps, script, DT, "elfric", workdir, extra=["-var", "capacity", "exact"])
+        psi_in = sorted(exact)
+        scene = scene_psi_out(elfric, psi_in, capacity=0)
+        d = largest_difference(exact, scene)
+        print(f"capacity exact: largest |psi_out - psi_out(elfric impact --capacity 0)| = {d:.3e} (<= {TOLERANCE:g})")
+        ok = ok and d <= TOLERANCE
+        four = lammps_psi_out(lammps, script, DT, "elfric", workdir, extra=["-var", "capacity", "4"])
+        d = largest_difference(four, scene)
+        print(f"capacity 4: largest |psi_out - psi_out(exact scene)| = {d:.3e} (must exceed {TOLERANCE:g}: it merges)")
+        ok = ok and d > TOLERANCE
+        for capacity in ("exact", "4"):
+            rows = contacts_at(lammps, script, capacity, workdir)
+            bands, bound = max(b for b, _ in rows), max(e for _, e in rows)
+            print(f"capacity {capacity}, step 1500: {len(rows)} pairs listed, most bands {bands:g}, "
+                  f"largest error bound {bound:.3e}")
+            ok = ok and (bound == 0 and bands > 4 if capacity == "exact" else bound > 0)
+    return 0 if ok else 1
+
+
 def check_mpi(lammps, script, mpirun, extra=()):
     launch = [mpirun, "-np", "2", "--oversubscribe"] + (["--allow-run-as-root"] if os.geteuid() == 0 else [])
     ok = True
@@ -165,6 +203,8 @@ def main():
         return check_mpi(os.path.abspath(sys.argv[2]), os.path.abspath(sys.argv[3]), sys.argv[4], variables(sys.argv[5:]))
     if mode == "restart":
         return check_restart(os.path.abspath(sys.argv[2]), os.path.abspath(sys.argv[3]), variables(sys.argv[4:]))
+    if mode == "exact":
+        return check_exact(*(os.path.abspath(p) for p in sys.argv[2:5]))
     if mode == "scene3d":
         return check_scene_3d(*(os.path.abspath(p) for p in sys.argv[2:5]))
     elfric, lammps, script = (os.path.abspath(p) for p in sys.argv[2:5])
