@@ -237,6 +237,7 @@ void exact_store::release(double handle) {
 double exact_store::clone(double handle) {
   const std::size_t from = impl_->index(handle), to = impl_->take();
   impl_->states[to] = impl_->states[from];  // copy-assignment reuses the target's capacity
+  if (to < impl_->claimed.size()) impl_->claimed[to] = 1;  // in a sweep: the clone is its caller's
   return handle_of(to);
 }
 
@@ -283,7 +284,7 @@ bool exact_store::claim(double handle) {
 }
 
 void exact_store::end_sweep() {
-  // claimed may be shorter than states: clones made during the sweep are claimed by their maker.
+  // Clones made during the sweep are claimed (clone), so they stay.
   for (std::size_t k = 0; k < impl_->claimed.size(); ++k)
     if (impl_->live[k] && !impl_->claimed[k]) release(handle_of(k));
 }

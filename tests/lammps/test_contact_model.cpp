@@ -3,8 +3,11 @@
 #include <catch2/catch.hpp>
 
 #include <array>
+#include <atomic>
 #include <cmath>
+#include <cstdlib>
 #include <cstring>
+#include <new>
 #include <random>
 #include <stdexcept>
 #include <vector>
@@ -17,6 +20,19 @@
 #include "contact_model.hpp"
 
 namespace el = elfric::lammps;
+
+// Every allocation of the test binary counted (operator new replaced), to show that a warmed-up
+// exact contact steps without allocating.
+namespace {
+std::atomic<long> allocations{0};
+}  // namespace
+void* operator new(std::size_t size) {
+  ++allocations;
+  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
+  throw std::bad_alloc();
+}
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 
 namespace {
 constexpr double E = 2.1e11, NU = 0.3, F = 0.3, R = 0.005;
@@ -325,4 +341,164 @@ TEST_CASE("3D copied bytes, zero step, report") {
   // A frame that is not orthonormal is refused with a message, not a silent step.
   whole[whole.size() - 1] = 2;
   CHECK_THROWS_AS(step_3d(m, whole, 1e-6, n, none, none), std::invalid_argument);
+}
+
+// ---- 2D exact memory (capacity exact): states held by handle, packed to doubles -----------------
+
+namespace {
+el::contact_material exact_steel() { return steel(el::exact_capacity); }
+elfric::tangential_law<elfric::hertz_law> engine_of(const el::contact_material& m) {
+  return elfric::tangential_law<elfric::hertz_law>(elfric::hertz_law(m.effective_modulus, R), F, m.kappa);
+}
+}  // namespace
+
+TEST_CASE("exact capacity parsed and stored") {
+  CHECK(el::parse_capacity("exact") == el::exact_capacity);
+  CHECK(el::parse_capacity("16") == 16);
+  for (const char* bad : {"0", "5", "exactly", "16x", ""})
+    try {
+      el::parse_capacity(bad);
+      FAIL("accepted capacity " << bad);
+    } catch (const std::invalid_argument& e) {
+      CHECK_THAT(e.what(), Catch::Contains(std::string("capacity = '") + bad + "'"));
+    }
+  CHECK(el::state_doubles(el::exact_capacity) == 1);  // the handle
+  CHECK(exact_steel().capacity == el::exact_capacity);
+  try {
+    el::state_doubles_3d(el::exact_capacity);
+    FAIL("3D exact accepted");
+  } catch (const std::invalid_argument& e) {
+    CHECK_THAT(e.what(), Catch::Contains("dimension 2 only"));
+  }
+}
+
+TEST_CASE("exact steps equal the engine's exact state") {
+  // A path along which capacity 4 must merge: the exact store against tangential_law on its own
+  // dynamic_state, bitwise, with error bound 0; capacity 4 on the same path reports a bound > 0.
+  const auto m = exact_steel(), m4 = steel(4);
+  const auto engine = engine_of(m);
+  el::exact_store store;
+  const double h = store.acquire();
+  auto four = slot(m4);
+  elfric::dynamic_state exact;
+  std::size_t most = 0;
+  double merged = 0;
+  for (const auto& step : random_path(23, 2000)) {
+    const auto out = el::step_exact(m, R, store, h, step.zeta, step.dxi);
+    el::step_contact(m4, R, four.data(), step.zeta, step.dxi);
+    const double before = exact.dissipation;
+    engine.step(exact, step.zeta, exact.xi + step.dxi);
+    REQUIRE(out.tangential == exact.tangential_force);
+    REQUIRE(out.normal == engine.normal_force(exact));
+    REQUIRE(out.dissipation == exact.dissipation - before);
+    REQUIRE(el::report_exact(m, R, store, h).error_bound == 0);
+    most = std::max(most, exact.bands.size());
+    const auto rep4 = el::report_contact(m4, R, four.data());
+    merged = std::max(merged, rep4.error_bound);
+    REQUIRE(std::abs(rep4.tangential_force - exact.tangential_force) <=
+            rep4.error_bound + 1e-12 * F * engine.normal_force(exact));
+  }
+  const auto rep = el::report_exact(m, R, store, h);
+  CHECK(rep.error_bound == 0);
+  CHECK(rep.bands == static_cast<double>(exact.bands.size()));
+  CHECK(rep.tangential_force == exact.tangential_force);
+  CHECK(most > 4);
+  CHECK(merged > 0);  // capacity 4 had to merge on this path
+}
+
+TEST_CASE("exact state packed and unpacked continues bitwise") {
+  // What exchange, newton's reverse communication and restart files do to an exact contact.
+  const auto m = exact_steel();
+  el::exact_store here, there;
+  const double h = here.acquire();
+  const auto path = random_path(29, 600);
+  double moved = 0;
+  for (std::size_t k = 0; k < path.size(); ++k) {
+    if (k == 300) {
+      const auto bands = el::report_exact(m, R, here, h).bands;
+      std::vector<double> buf(here.packed_doubles(h));
+      CHECK(buf.size() == el::packed_doubles_of(static_cast<std::size_t>(bands)));
+      CHECK(here.pack(h, buf.data()) == buf.size());
+      std::size_t used = 0;
+      moved = there.unpack(buf.data(), &used);
+      CHECK(used == buf.size());
+    }
+    const auto a = el::step_exact(m, R, here, h, path[k].zeta, path[k].dxi);
+    if (k >= 300) {
+      const auto b = el::step_exact(m, R, there, moved, path[k].zeta, path[k].dxi);
+      REQUIRE(b.tangential == a.tangential);
+      REQUIRE(b.dissipation == a.dissipation);
+    }
+  }
+  const double not_a_state[] = {-3, 0, 0, 0, 0, 0, 0, 0, 0};
+  std::size_t used = 0;
+  CHECK_THROWS_AS(there.unpack(not_a_state, &used), std::invalid_argument);
+}
+
+TEST_CASE("exact store: handles, sweep, clone, scratch steps") {
+  const auto m = exact_steel();
+  el::exact_store store;
+  const double a = store.acquire(), b = store.acquire();
+  CHECK(a > 0);
+  CHECK(a != b);
+  for (const auto& step : random_path(31, 50)) el::step_exact(m, R, store, a, step.zeta, step.dxi);
+  // A setup force call steps a copy: the memory stays as it was.
+  const auto before = el::report_exact(m, R, store, a);
+  el::step_exact(m, R, store, a, 2e-6, 1e-7, true);
+  CHECK(el::report_exact(m, R, store, a).tangential_force == before.tangential_force);
+  // A handle claimed twice is cloned (newton off leaves one in both partners' lists); the clone is
+  // an equal, independent state. Unclaimed states are released at the end of the sweep.
+  store.begin_sweep();
+  CHECK(store.claim(a));
+  CHECK_FALSE(store.claim(a));
+  const double c = store.clone(a);
+  store.end_sweep();
+  CHECK(el::report_exact(m, R, store, c).tangential_force == before.tangential_force);
+  el::step_exact(m, R, store, c, 1e-6, 3e-7);
+  CHECK(el::report_exact(m, R, store, a).tangential_force == before.tangential_force);
+  CHECK_THROWS_AS(el::step_exact(m, R, store, b, 1e-6, 0), std::invalid_argument);  // b was released
+  CHECK_THROWS_AS(store.release(0.5), std::invalid_argument);
+  try {
+    store.release(99);
+    FAIL("released an unknown handle");
+  } catch (const std::invalid_argument& e) {
+    CHECK_THAT(e.what(), Catch::Contains("handle 99"));
+  }
+  // A released state is reused, virgin.
+  const std::size_t held = store.states();
+  store.release(c);
+  const double d = store.acquire();
+  CHECK(d == c);
+  CHECK(store.states() == held);
+  CHECK(el::report_exact(m, R, store, d).bands == 0);
+}
+
+TEST_CASE("warmed-up exact contact does not allocate") {
+  // The bands' vector keeps its capacity: a contact walking a path again on a reused state (and
+  // setup's scratch copy, once grown) allocates nothing; the first walk's growth is amortised.
+  const auto m = exact_steel();
+  el::exact_store store;
+  // Reversals of decreasing amplitude at a fixed approach: every step adds a band.
+  std::vector<segment> path{{1e-6, 0}};
+  for (int k = 0; k < 1000; ++k) path.push_back({1e-6, (k % 2 ? -1 : 1) * 1e-8 * (1000 - k) / 1000});
+  double h = store.acquire();
+  const long first = allocations.load();
+  double most = 0;
+  for (const auto& step : path) {
+    el::step_exact(m, R, store, h, step.zeta, step.dxi);
+    most = std::max(most, el::report_exact(m, R, store, h).bands);
+  }
+  const long growth = allocations.load() - first;
+  const auto bands = el::report_exact(m, R, store, h).bands;
+  CHECK(growth > 0);
+  CHECK(most > 500);
+  CHECK(static_cast<double>(growth) <= 1 + std::ceil(std::log2(most)));  // the vector doubles: no allocation per step
+  el::step_exact(m, R, store, h, path.back().zeta, 0, true);  // scratch grown
+  store.release(h);
+  h = store.acquire();
+  const long again = allocations.load();
+  for (const auto& step : path) el::step_exact(m, R, store, h, step.zeta, step.dxi);
+  el::step_exact(m, R, store, h, path.back().zeta, 0, true);
+  CHECK(allocations.load() == again);
+  CHECK(el::report_exact(m, R, store, h).bands == bands);
 }
