@@ -21,6 +21,9 @@
 // ½(ω_i + ω_j)·dt. The state is then one object for both atoms (transfer_history copies it), and
 // the arithmetic is the same, bit for bit, from either side. Force on i: F_n n + s F_t,a; torque
 // −r_i n × F_t,i on i and −r_j n × F_t,i on j.
+//
+// capacity exact (2D): the contact's slot holds the handle of an exact state of variable size in the
+// history fix's exact_store; the fix packs the states wherever the slot's doubles leave the rank.
 #include "pair_elfric.h"
 
 #include <cmath>

@@ -1,8 +1,9 @@
 # SPDX-License-Identifier: MIT
-# elfric-lammps (issue 14): the oblique impact against elfric's scene (2D, and 3D with the plane of
-# impact turned; 2D also with capacity exact), Chung & Ooi's two-sphere tests against `elfric chung-ooi` (issue 16), 2 MPI ranks
-# against 1 (with its negative control) and write_restart/read_restart in 2D (fixed and exact memory) and 3D, the refusals: Release build only
-# (elfric-lammps is not built with sanitizers). The elfric side (contact_model) in every build.
+# elfric-lammps (issue 14): the oblique impact against elfric's scene (2D, also with capacity exact,
+# and 3D with the plane of impact turned), Chung & Ooi's two-sphere tests against `elfric chung-ooi`
+# (issue 16), 2 MPI ranks against 1 (with its negative control) and write_restart/read_restart in 2D
+# (fixed and exact memory) and 3D, the refusals: Release build only (elfric-lammps is not built
+# with sanitizers). The elfric side (contact_model, the exact store too) in every build.
 add_executable(elfric_lammps_contact_tests test_contact_model.cpp)
 target_link_libraries(elfric_lammps_contact_tests PRIVATE elfric_lammps_contact elfric::elfric Catch2::Catch2WithMain)
 target_compile_options(elfric_lammps_contact_tests PRIVATE ${ELFRIC_WARNINGS})
