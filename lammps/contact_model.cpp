@@ -39,11 +39,14 @@ auto with_capacity(int capacity, Run&& run) {
 /// 2D: the scalar state. 3D: the two-component state and the frame its vectors are written in.
 template <std::size_t N>
 using scalar_slot = fixed_state<N>;
-template <std::size_t N>
-struct vector_slot {
-  fixed_vector_state<N> memory;
+template <class Memory>
+struct framed {
+  Memory memory;
   vec3 t1, n;  // t2 = n × t1
 };
+template <std::size_t N>
+using vector_slot = framed<fixed_vector_state<N>>;
+using exact_vector_slot = framed<dynamic_vector_state>;  // capacity exact in 3D
 
 template <class State>
 std::size_t doubles_of(std::type_identity<State>) noexcept {
@@ -176,77 +179,104 @@ contact_report report_contact(const contact_material& m, double relative_radius,
   });
 }
 
-// ---- 2D exact memory --------------------------------------------------------------------------
+// ---- 3D --------------------------------------------------------------------------------------
 
-/// The rank's exact states by handle (index + 1). A released state goes on the free list with
-/// its band vector's capacity, and the next contact reuses it.
-struct exact_store::impl {
-  std::vector<dynamic_state> states;
-  std::vector<char> live;     // handed out and not released
-  std::vector<char> claimed;  // in the present sweep
-  std::vector<std::size_t> free;
-  dynamic_state scratch;  // setup steps
+namespace {
+/// A virgin 3D contact's frame for the unit normal n (t2 along ẑ projected on the tangent plane,
+/// or x̂ near ±ẑ; t1 = t2 × n, so that for n ⟂ ẑ, t1 = ẑ × n).
+template <class Slot>
+void set_first_frame(Slot& c, const double* normal) noexcept {
+  const vec3 n = vec3_of(normal);
+  const contact_frame fr = frame_along(std::abs(n[2]) < 0.9 ? vec3{0, 0, 1} : vec3{1, 0, 0}, n);
+  // t2 along the chosen axis: t1 = t2 × n (for n ⟂ ẑ, ẑ × n)
+  c.t1 = cross3(fr.t1, n), c.n = n;
+}
 
-  std::size_t index(double handle) const {
-    const double k = handle - 1;
-    if (!(k >= 0 && k < static_cast<double>(states.size())) || k != std::floor(k) ||
-        !live[static_cast<std::size_t>(k)])
-      throw std::invalid_argument(fmt::format("exact memory: handle {} is not a state of this rank", handle));
-    return static_cast<std::size_t>(k);
-  }
-  std::size_t take() {
-    if (free.empty()) {
-      states.emplace_back();
-      live.push_back(0);
-      claimed.push_back(0);
-      free.push_back(states.size() - 1);
-    }
-    const std::size_t k = free.back();
-    free.pop_back();
-    live[k] = 1;
-    return k;
-  }
-};
+template <class Slot>
+contact_force_3d step_framed(const contact_material& m, double relative_radius, Slot& c, double zeta,
+                             const contact_motion& motion) {
+  const vec3 spin = vec3_of(motion.spin), n = vec3_of(motion.normal), slip = vec3_of(motion.slip);
+  // The last step's frame turned with the pair's mean spin, then carried onto n' by the
+  // minimal rotation: tilt_memory re-expresses the memory in the new basis.
+  const vec3 t1 = turned(c.t1, spin), n0 = turned(c.n, spin);
+  const contact_frame from{t1, cross3(n0, t1), n0};
+  // A contact without memory takes t1 along its first slip: an objective choice, and the
+  // engine then sees a path along t1 as the 2D contact does (collinear but for rounding).
+  const double normal_slip = dot3(slip, n);
+  const vec3 slip_t{slip[0] - normal_slip * n[0], slip[1] - normal_slip * n[1], slip[2] - normal_slip * n[2]};
+  const bool virgin = c.memory.bands.empty() && dot3(slip_t, slip_t) > 0;
+  const contact_frame to = frame_along(virgin ? slip_t : t1, n);
+  if (virgin) c.memory.xi = {};  // nothing is stored: the frame is free
+  else tilt_memory(c.memory, from, to);
+  c.t1 = to.t1, c.n = to.n;
+  const auto law = vector_engine(m, relative_radius);
+  const double before = c.memory.dissipation;
+  law.step(c.memory, zeta, c.memory.xi + vec2{dot3(slip, to.t1), dot3(slip, to.t2)});
+  const vec2 f = c.memory.tangential_force;
+  return contact_force_3d{law.normal_force(c.memory),
+                          {-(f.x * to.t1[0] + f.y * to.t2[0]), -(f.x * to.t1[1] + f.y * to.t2[1]),
+                           -(f.x * to.t1[2] + f.y * to.t2[2])},
+                          c.memory.dissipation - before};
+}
+
+template <class Slot>
+contact_report report_framed(const Slot& c) noexcept {
+  const auto& st = c.memory;
+  return contact_report{norm(st.tangential_force), -1, static_cast<double>(st.bands.size()), st.dissipation, -1};
+}
+}  // namespace
+
+std::size_t state_doubles_3d(int capacity) {
+  if (capacity == exact_capacity) return 1;  // the handle
+  return with_capacity<vector_slot>(capacity, [](auto slot) { return doubles_of(slot); });
+}
+
+void reset_state_3d(const contact_material& m, double* slot, const double* normal) {
+  with_capacity<vector_slot>(m.capacity, [&]<class Slot>(std::type_identity<Slot>) {
+    set_first_frame(*new (slot) Slot{}, normal);
+  });
+}
+
+contact_force_3d step_contact_3d(const contact_material& m, double relative_radius, double* slot, double zeta,
+                                 const contact_motion& motion) {
+  return with_capacity<vector_slot>(m.capacity, [&]<class Slot>(std::type_identity<Slot>) {
+    return step_framed(m, relative_radius, state_in<Slot>(slot), zeta, motion);
+  });
+}
+
+contact_report report_contact_3d(const contact_material& m, const double* slot) noexcept {
+  return with_capacity<vector_slot>(m.capacity,
+                                    [&]<class Slot>(std::type_identity<Slot>) { return report_framed(state_in<Slot>(slot)); });
+}
+
+// ---- exact memory (capacity exact) ------------------------------------------------------------
 
 namespace {
 /// A virgin state that keeps the band storage of what was there.
-void make_virgin(dynamic_state& st) noexcept {
-  dynamic_bands keep = std::move(st.bands);
+template <class State>
+void make_virgin(State& st) noexcept {
+  auto keep = std::move(st.bands);
   keep.clear();
-  st = dynamic_state{};
+  st = State{};
   st.bands = std::move(keep);
 }
-double handle_of(std::size_t index) noexcept { return static_cast<double>(index + 1); }
-}  // namespace
+void make_virgin(exact_vector_slot& c) noexcept { make_virgin(c.memory); }
 
-exact_store::exact_store() : impl_(std::make_unique<impl>()) {}
-exact_store::~exact_store() = default;
+// Packed states (contact_model.hpp): 2D [n, λ, ξ, F_x, error bound, dissipation, top width,
+// top span, slip error, n × (level, weight, force span, force below, merge error)];
+// 3D [n, λ, ξ (2), F (2), dissipation, top width, top span, t1 (3), n (3),
+// n × (level, weight (2), force span, force below (2))].
+constexpr std::size_t packed_2d(std::size_t bands) noexcept { return 9 + 5 * bands; }
+constexpr std::size_t packed_3d(std::size_t bands) noexcept { return 15 + 6 * bands; }
 
-double exact_store::acquire() {
-  const std::size_t k = impl_->take();
-  make_virgin(impl_->states[k]);
-  return handle_of(k);
-}
+std::size_t band_count(const dynamic_state& st) noexcept { return st.bands.size(); }
+std::size_t band_count(const exact_vector_slot& c) noexcept { return c.memory.bands.size(); }
+std::size_t packed_of(const dynamic_state& st) noexcept { return packed_2d(band_count(st)); }
+std::size_t packed_of(const exact_vector_slot& c) noexcept { return packed_3d(band_count(c)); }
+std::size_t bytes_of(const dynamic_state& st) noexcept { return sizeof st + band_count(st) * sizeof(band); }
+std::size_t bytes_of(const exact_vector_slot& c) noexcept { return sizeof c + band_count(c) * sizeof(vector_band); }
 
-void exact_store::release(double handle) {
-  const std::size_t k = impl_->index(handle);
-  impl_->live[k] = 0;
-  impl_->free.push_back(k);
-}
-
-double exact_store::clone(double handle) {
-  const std::size_t from = impl_->index(handle), to = impl_->take();
-  impl_->states[to] = impl_->states[from];  // copy-assignment reuses the target's capacity
-  if (to < impl_->claimed.size()) impl_->claimed[to] = 1;  // in a sweep: the clone is its caller's
-  return handle_of(to);
-}
-
-std::size_t exact_store::packed_doubles(double handle) const {
-  return packed_doubles_of(impl_->states[impl_->index(handle)].bands.size());
-}
-
-std::size_t exact_store::pack(double handle, double* out) const {
-  const dynamic_state& st = impl_->states[impl_->index(handle)];
+std::size_t pack_state(const dynamic_state& st, double* out) noexcept {
   std::size_t m = 0;
   for (const double v : {static_cast<double>(st.bands.size()), st.lambda, st.xi, st.tangential_force, st.error_bound,
                          st.dissipation, st.top_width, st.top_span, st.slip_error})
@@ -258,118 +288,225 @@ std::size_t exact_store::pack(double handle, double* out) const {
   return m;
 }
 
-double exact_store::unpack(const double* in, std::size_t* used) {
+std::size_t pack_state(const exact_vector_slot& c, double* out) noexcept {
+  const auto& st = c.memory;
+  std::size_t m = 0;
+  for (const double v : {static_cast<double>(st.bands.size()), st.lambda, st.xi.x, st.xi.y, st.tangential_force.x,
+                         st.tangential_force.y, st.dissipation, st.top_width, st.top_span, c.t1[0], c.t1[1], c.t1[2],
+                         c.n[0], c.n[1], c.n[2]})
+    out[m++] = v;
+  for (std::size_t j = 0; j < st.bands.size(); ++j) {
+    const vector_band& b = st.bands[j];
+    for (const double v : {b.level, b.weight.x, b.weight.y, b.force_span, b.force_below.x, b.force_below.y}) out[m++] = v;
+  }
+  return m;
+}
+
+/// in[0] as a band count; throws for doubles that cannot be one (not a packed state).
+std::size_t bands_in(const double* in) {
   const double n = in[0];
   if (!(n >= 0 && n < 1e9) || n != std::floor(n))
     throw std::invalid_argument(fmt::format("exact memory: {} is not a band count (not a packed state)", n));
-  const std::size_t bands = static_cast<std::size_t>(n);
-  const std::size_t k = impl_->take();
-  dynamic_state& st = impl_->states[k];
-  make_virgin(st);
+  return static_cast<std::size_t>(n);
+}
+
+void unpack_state(dynamic_state& st, const double* in, std::size_t bands) {
   st.lambda = in[1], st.xi = in[2], st.tangential_force = in[3], st.error_bound = in[4];
   st.dissipation = in[5], st.top_width = in[6], st.top_span = in[7], st.slip_error = in[8];
-  const double* b = in + 9;
-  for (std::size_t j = 0; j < bands; ++j, b += 5) st.bands.push_back(band{b[0], b[1], b[2], b[3], b[4]});
-  *used = packed_doubles_of(bands);
-  return handle_of(k);
+  for (const double* b = in + 9; b < in + packed_2d(bands); b += 5) st.bands.push_back(band{b[0], b[1], b[2], b[3], b[4]});
 }
 
-void exact_store::begin_sweep() { impl_->claimed.assign(impl_->states.size(), 0); }
+void unpack_state(exact_vector_slot& c, const double* in, std::size_t bands) {
+  auto& st = c.memory;
+  st.lambda = in[1], st.xi = {in[2], in[3]}, st.tangential_force = {in[4], in[5]};
+  st.dissipation = in[6], st.top_width = in[7], st.top_span = in[8];
+  c.t1 = vec3_of(in + 9), c.n = vec3_of(in + 12);
+  for (const double* b = in + 15; b < in + packed_3d(bands); b += 6)
+    st.bands.push_back(vector_band{b[0], {b[1], b[2]}, b[3], {b[4], b[5]}});
+}
 
+/// The rank's exact states of one kind by handle (index + 1). A released state goes on the free
+/// list with its band vector's capacity, and the next contact reuses it.
+template <class State>
+struct pool_of {
+  std::vector<State> states;
+  std::vector<char> live;     // handed out and not released
+  std::vector<char> claimed;  // in the present sweep
+  std::vector<std::size_t> free;
+  State scratch;  // setup steps
+
+  std::size_t index(double handle) const {
+    const double k = handle - 1;
+    if (!(k >= 0 && k < static_cast<double>(states.size())) || k != std::floor(k) ||
+        !live[static_cast<std::size_t>(k)])
+      throw std::invalid_argument(fmt::format("exact memory: handle {} is not a state of this rank", handle));
+    return static_cast<std::size_t>(k);
+  }
+  State& operator[](double handle) { return states[index(handle)]; }
+  const State& operator[](double handle) const { return states[index(handle)]; }
+  /// A handle of a state with its old contents (virgin only for a state never used).
+  double take() {
+    if (free.empty()) {
+      states.emplace_back();
+      live.push_back(0);
+      claimed.push_back(0);
+      free.push_back(states.size() - 1);
+    }
+    const std::size_t k = free.back();
+    free.pop_back();
+    live[k] = 1;
+    return static_cast<double>(k + 1);
+  }
+  double acquire() {
+    const double h = take();
+    make_virgin((*this)[h]);
+    return h;
+  }
+  void release(double handle) {
+    const std::size_t k = index(handle);
+    live[k] = 0;
+    free.push_back(k);
+  }
+  double clone(double handle) {
+    const std::size_t from = index(handle);
+    const double to = take();
+    (*this)[to] = states[from];  // copy-assignment reuses the target's capacity
+    if (index(to) < claimed.size()) claimed[index(to)] = 1;  // in a sweep: the clone is its caller's
+    return to;
+  }
+  double unpack(const double* in, std::size_t* used) {
+    const std::size_t bands = bands_in(in);
+    const double h = acquire();
+    unpack_state((*this)[h], in, bands);
+    *used = packed_of((*this)[h]);
+    return h;
+  }
+  bool claim(double handle) {
+    const std::size_t k = index(handle);
+    if (claimed[k]) return false;
+    claimed[k] = 1;
+    return true;
+  }
+  void end_sweep() {
+    for (std::size_t k = 0; k < claimed.size(); ++k)
+      if (live[k] && !claimed[k]) release(static_cast<double>(k + 1));
+  }
+  std::size_t bytes() const noexcept {
+    std::size_t total = 0;
+    for (const auto& st : states) total += bytes_of(st);
+    return total;
+  }
+};
+}  // namespace
+
+/// 2D or 3D states, one pool used per store (the host's dimension).
+struct exact_store::impl {
+  int dimension;
+  pool_of<dynamic_state> flat;
+  pool_of<exact_vector_slot> spatial;
+  template <class Run>
+  decltype(auto) visit(Run&& run) {
+    return dimension == 3 ? run(spatial) : run(flat);
+  }
+  template <class Run>
+  decltype(auto) visit(Run&& run) const {
+    return dimension == 3 ? run(spatial) : run(flat);
+  }
+};
+
+exact_store::exact_store(int dimension) : impl_(std::make_unique<impl>()) {
+  if (dimension != 2 && dimension != 3)
+    throw std::invalid_argument(fmt::format("exact memory: dimension = {} must be 2 or 3", dimension));
+  impl_->dimension = dimension;
+}
+exact_store::~exact_store() = default;
+
+int exact_store::dimension() const noexcept { return impl_->dimension; }
+
+double exact_store::acquire() {
+  if (impl_->dimension == 3) throw std::invalid_argument("exact memory: a 3D state needs its normal (acquire_3d)");
+  return impl_->flat.acquire();
+}
+
+double exact_store::acquire_3d(const double* normal) {
+  if (impl_->dimension != 3) throw std::invalid_argument("exact memory: acquire_3d on a 2D store");
+  const double h = impl_->spatial.acquire();
+  set_first_frame(impl_->spatial[h], normal);
+  return h;
+}
+
+void exact_store::release(double handle) {
+  impl_->visit([&](auto& pool) { pool.release(handle); });
+}
+double exact_store::clone(double handle) {
+  return impl_->visit([&](auto& pool) { return pool.clone(handle); });
+}
+std::size_t exact_store::packed_doubles(double handle) const {
+  return impl_->visit([&](const auto& pool) { return packed_of(pool[handle]); });
+}
+std::size_t exact_store::packed_size(const double* packed) const {
+  const std::size_t bands = bands_in(packed);
+  return impl_->dimension == 3 ? packed_3d(bands) : packed_2d(bands);
+}
+std::size_t exact_store::pack(double handle, double* out) const {
+  return impl_->visit([&](const auto& pool) { return pack_state(pool[handle], out); });
+}
+double exact_store::unpack(const double* in, std::size_t* used) {
+  return impl_->visit([&](auto& pool) { return pool.unpack(in, used); });
+}
+void exact_store::begin_sweep() {
+  impl_->visit([](auto& pool) { pool.claimed.assign(pool.states.size(), 0); });
+}
 bool exact_store::claim(double handle) {
-  const std::size_t k = impl_->index(handle);
-  if (impl_->claimed[k]) return false;
-  impl_->claimed[k] = 1;
-  return true;
+  return impl_->visit([&](auto& pool) { return pool.claim(handle); });
 }
-
 void exact_store::end_sweep() {
-  // Clones made during the sweep are claimed (clone), so they stay.
-  for (std::size_t k = 0; k < impl_->claimed.size(); ++k)
-    if (impl_->live[k] && !impl_->claimed[k]) release(handle_of(k));
+  impl_->visit([](auto& pool) { pool.end_sweep(); });
 }
-
-std::size_t exact_store::states() const noexcept { return impl_->states.size(); }
-
+std::size_t exact_store::states() const noexcept {
+  return impl_->visit([](const auto& pool) { return pool.states.size(); });
+}
 std::size_t exact_store::bytes() const noexcept {
-  std::size_t total = 0;
-  for (const auto& st : impl_->states) total += sizeof(st) + st.bands.size() * sizeof(band);
-  return total;
+  return impl_->visit([](const auto& pool) { return pool.bytes(); });
 }
+
+namespace {
+/// The state a step moves: the contact's own, or (scratch) a copy of it.
+template <class State>
+State& stepped(pool_of<State>& pool, double handle, bool scratch) {
+  State& st = pool[handle];
+  return scratch ? (pool.scratch = st) : st;
+}
+}  // namespace
 
 contact_force step_exact(const contact_material& m, double relative_radius, exact_store& store, double handle,
                          double zeta, double xi_increment, bool scratch) {
-  exact_store::impl& pool = store.pool();
-  dynamic_state* st = &pool.states[pool.index(handle)];
-  if (scratch) st = &(pool.scratch = *st);
+  if (store.dimension() != 2) throw std::invalid_argument("exact memory: a 2D step on a 3D store");
+  dynamic_state& st = stepped(store.pool().flat, handle, scratch);
   const auto law = engine(m, relative_radius);
-  const double before = st->dissipation;
-  law.step(*st, zeta, st->xi + xi_increment);
-  return contact_force{law.normal_force(*st), st->tangential_force, st->dissipation - before};
+  const double before = st.dissipation;
+  law.step(st, zeta, st.xi + xi_increment);
+  return contact_force{law.normal_force(st), st.tangential_force, st.dissipation - before};
 }
 
 contact_report report_exact(const contact_material& m, double relative_radius, const exact_store& store,
                             double handle) {
-  const exact_store::impl& pool = store.pool();
-  const dynamic_state& st = pool.states[pool.index(handle)];
+  if (store.dimension() != 2) throw std::invalid_argument("exact memory: a 2D report on a 3D store");
+  const dynamic_state& st = store.pool().flat[handle];
   const auto zone = engine(m, relative_radius).slip(st);
   return contact_report{st.tangential_force, zone.stick_level, static_cast<double>(st.bands.size()), st.dissipation,
                         st.error_bound};
 }
 
-// ---- 3D --------------------------------------------------------------------------------------
-
-std::size_t state_doubles_3d(int capacity) {
-  if (capacity == exact_capacity)
-    throw std::invalid_argument("capacity exact is available in dimension 2 only: the 3D contact keeps its "
-                                "two-component memory and frame in fixed slots (use capacity 64)");
-  return with_capacity<vector_slot>(capacity, [](auto slot) { return doubles_of(slot); });
+contact_force_3d step_exact_3d(const contact_material& m, double relative_radius, exact_store& store, double handle,
+                               double zeta, const contact_motion& motion, bool scratch) {
+  if (store.dimension() != 3) throw std::invalid_argument("exact memory: a 3D step on a 2D store");
+  return step_framed(m, relative_radius, stepped(store.pool().spatial, handle, scratch), zeta, motion);
 }
 
-void reset_state_3d(const contact_material& m, double* slot, const double* normal) {
-  with_capacity<vector_slot>(m.capacity, [&]<class Slot>(std::type_identity<Slot>) {
-    Slot& c = *new (slot) Slot{};
-    const vec3 n = vec3_of(normal);
-    const contact_frame fr = frame_along(std::abs(n[2]) < 0.9 ? vec3{0, 0, 1} : vec3{1, 0, 0}, n);
-    // t2 along the chosen axis: t1 = t2 × n (for n ⟂ ẑ, ẑ × n)
-    c.t1 = cross3(fr.t1, n), c.n = n;
-  });
-}
-
-contact_force_3d step_contact_3d(const contact_material& m, double relative_radius, double* slot, double zeta,
-                                 const contact_motion& motion) {
-  return with_capacity<vector_slot>(m.capacity, [&]<class Slot>(std::type_identity<Slot>) {
-    Slot& c = state_in<Slot>(slot);
-    const vec3 spin = vec3_of(motion.spin), n = vec3_of(motion.normal), slip = vec3_of(motion.slip);
-    // The last step's frame turned with the pair's mean spin, then carried onto n' by the
-    // minimal rotation: tilt_memory re-expresses the memory in the new basis.
-    const vec3 t1 = turned(c.t1, spin), n0 = turned(c.n, spin);
-    const contact_frame from{t1, cross3(n0, t1), n0};
-    // A contact without memory takes t1 along its first slip: an objective choice, and the
-    // engine then sees a path along t1 as the 2D contact does (collinear but for rounding).
-    const double normal_slip = dot3(slip, n);
-    const vec3 slip_t{slip[0] - normal_slip * n[0], slip[1] - normal_slip * n[1], slip[2] - normal_slip * n[2]};
-    const bool virgin = c.memory.bands.empty() && dot3(slip_t, slip_t) > 0;
-    const contact_frame to = frame_along(virgin ? slip_t : t1, n);
-    if (virgin) c.memory.xi = {};  // nothing is stored: the frame is free
-    else tilt_memory(c.memory, from, to);
-    c.t1 = to.t1, c.n = to.n;
-    const auto law = vector_engine(m, relative_radius);
-    const double before = c.memory.dissipation;
-    law.step(c.memory, zeta, c.memory.xi + vec2{dot3(slip, to.t1), dot3(slip, to.t2)});
-    const vec2 f = c.memory.tangential_force;
-    return contact_force_3d{law.normal_force(c.memory),
-                            {-(f.x * to.t1[0] + f.y * to.t2[0]), -(f.x * to.t1[1] + f.y * to.t2[1]),
-                             -(f.x * to.t1[2] + f.y * to.t2[2])},
-                            c.memory.dissipation - before};
-  });
-}
-
-contact_report report_contact_3d(const contact_material& m, const double* slot) noexcept {
-  return with_capacity<vector_slot>(m.capacity, [&]<class Slot>(std::type_identity<Slot>) {
-    const auto& st = state_in<Slot>(slot).memory;
-    return contact_report{norm(st.tangential_force), -1, static_cast<double>(st.bands.size()), st.dissipation, -1};
-  });
+contact_report report_exact_3d(const exact_store& store, double handle) {
+  if (store.dimension() != 3) throw std::invalid_argument("exact memory: a 3D report on a 2D store");
+  return report_framed(store.pool().spatial[handle]);
 }
 
 }  // namespace elfric::lammps

@@ -26,7 +26,8 @@ struct contact_material {
   int plane_type = 0;         ///< the host's type whose atoms are rigid planes in this pair (0: none)
 };
 
-/// `capacity exact`: unbounded memory that never merges (2D only: the scalar engine's dynamic_state).
+/// `capacity exact`: unbounded memory that never merges (2D: the scalar engine's dynamic_state;
+/// 3D: the two-component engine's dynamic_vector_state).
 constexpr int exact_capacity = 0;
 
 /// The value of `capacity`: "4", "8", "16", "32", "64" or "exact" (exact_capacity). Throws
@@ -52,7 +53,7 @@ double normal_force(const contact_material& m, double relative_radius, double ze
                     double normal_mass, double approach_rate) noexcept;
 
 /// Doubles a contact's state occupies in the host's per-contact storage (sizeof rounded up;
-/// exact_capacity: one, the handle of the state in an exact_store).
+/// exact_capacity: one, the handle of the state in an exact_store; also in 3D).
 std::size_t state_doubles(int capacity);
 
 /// Writes a virgin state (no contact, no memory) into `slot` (state_doubles(capacity) doubles).
@@ -107,35 +108,40 @@ struct contact_force_3d {
 contact_force_3d step_contact_3d(const contact_material& m, double relative_radius, double* slot, double zeta,
                                  const contact_motion& motion);
 
-// ---- 2D exact memory (capacity exact): states of variable size, held by handle ----
+// ---- exact memory (capacity exact): states of variable size, held by handle ----
 //
 // LAMMPS's per-contact storage is a fixed number of doubles, so an exact contact keeps only a
-// handle there (one double, > 0); the state itself (elfric's dynamic_state) lives in the rank's
-// exact_store. Whenever the contact crosses a rank boundary or goes to a restart file the host
-// packs the state into doubles (pack) and creates a new one from them on the other side (unpack):
-//   [n, λ, ξ, F_x, error bound, dissipation, top width, top span, slip error,
-//    n × (level, weight, force span, force below, merge error)]: 9 + 5n doubles.
+// handle there (one double, > 0); the state itself (2D: elfric's dynamic_state; 3D: a
+// dynamic_vector_state and its frame t1, n) lives in the rank's exact_store. Whenever the contact
+// crosses a rank boundary or goes to a restart file the host packs the state into doubles (pack)
+// and creates a new one from them on the other side (unpack). Packed, a state of n bands is
+//   2D: [n, λ, ξ, F_x, error bound, dissipation, top width, top span, slip error,
+//        n × (level, weight, force span, force below, merge error)]: 9 + 5n doubles;
+//   3D: [n, λ, ξ (2), F (2), dissipation, top width, top span, t1 (3), n (3),
+//        n × (level, weight (2), force span, force below (2))]: 15 + 6n doubles.
 // A released state keeps its band storage for the next contact, so a warmed-up rank does not
 // allocate per step (nor, once its pool is large enough, per contact).
-
-/// Doubles of one packed exact state of `bands` bands.
-constexpr std::size_t packed_doubles_of(std::size_t bands) noexcept { return 9 + 5 * bands; }
-
 class exact_store {
  public:
-  exact_store();
+  /// States of 2D (scalar) or 3D (two-component, with a frame) contacts; throws otherwise.
+  explicit exact_store(int dimension);
   ~exact_store();
   exact_store(const exact_store&) = delete;
   exact_store& operator=(const exact_store&) = delete;
+  int dimension() const noexcept;
 
-  /// A virgin state (no contact, no memory).
+  /// A virgin 2D state (no contact, no memory).
   double acquire();
+  /// A virgin 3D state whose frame is that of the unit normal n (as reset_state_3d).
+  double acquire_3d(const double* normal);
   /// The state is free for reuse; the handle must not be used again.
   void release(double handle);
   /// A new state equal to that of `handle`.
   double clone(double handle);
   /// Doubles pack(handle, ...) writes.
   std::size_t packed_doubles(double handle) const;
+  /// Doubles of the packed state that starts at `packed` (from its band count).
+  std::size_t packed_size(const double* packed) const;
   /// Writes the state into out (packed_doubles(handle) doubles); returns their number.
   std::size_t pack(double handle, double* out) const;
   /// A new state read from in (a pack's doubles); *used is set to their number. Throws
@@ -147,11 +153,11 @@ class exact_store {
   void begin_sweep();
   bool claim(double handle);
   void end_sweep();
-  /// States held (live or free for reuse) and the bytes their band storage occupies.
+  /// States held (live or free for reuse) and the bytes of them and their bands.
   std::size_t states() const noexcept;
   std::size_t bytes() const noexcept;
 
-  struct impl;  // defined in contact_model.cpp (elfric's dynamic_state)
+  struct impl;  // defined in contact_model.cpp (elfric's states)
   impl& pool() noexcept { return *impl_; }
   const impl& pool() const noexcept { return *impl_; }
 
@@ -159,7 +165,7 @@ class exact_store {
   std::unique_ptr<impl> impl_;
 };
 
-/// step_contact on the exact state `handle` of `store`; with scratch, on a copy of it (the
+/// step_contact on the 2D exact state `handle` of `store`; with scratch, on a copy of it (the
 /// host's setup force calls, which must not move the memory). Throws std::invalid_argument for a
 /// handle the store does not hold.
 contact_force step_exact(const contact_material& m, double relative_radius, exact_store& store, double handle,
@@ -175,5 +181,10 @@ contact_report report_exact(const contact_material& m, double relative_radius, c
 /// A 3D contact: |F|, bands, dissipation; the vector engine keeps neither a stick level nor a
 /// merge error bound, and both are reported as −1 (not available).
 contact_report report_contact_3d(const contact_material& m, const double* slot) noexcept;
+
+/// step_contact_3d on the 3D exact state `handle` of `store` (scratch: on a copy), and its report.
+contact_force_3d step_exact_3d(const contact_material& m, double relative_radius, exact_store& store, double handle,
+                               double zeta, const contact_motion& motion, bool scratch = false);
+contact_report report_exact_3d(const exact_store& store, double handle);
 
 }  // namespace elfric::lammps

@@ -2,8 +2,8 @@
 // fix elfric/history and elfric/history/exact: FixNeighHistory, and the variable-size part of exact states wherever it moves a contact's doubles off the rank.
 //
 // Per atom, FixNeighHistory packs its partners as [count, then per partner: tag, dnum values].
-// The exact fix packs [count, then per partner: tag, the packed state] (9 + 5n doubles for a
-// state of n bands, contact_model.hpp), for exchange, for newton's reverse communication of the
+// The exact fix packs [count, then per partner: tag, the packed state] (2D: 9 + 5n doubles for a
+// state of n bands, 3D: 15 + 6n; contact_model.hpp), for exchange, for newton's reverse communication of the
 // ghosts' partners and for restart files; the handles themselves never leave the rank.
 #include "fix_elfric_history.h"
 
@@ -12,6 +12,7 @@
 #include <exception>
 
 #include "atom.h"
+#include "domain.h"
 #include "error.h"
 #include "neigh_list.h"
 #include "pair.h"
@@ -27,7 +28,7 @@ constexpr int kPerPartner = 2;
 FixElfricHistory::FixElfricHistory(LAMMPS* lmp, int narg, char** arg) : FixNeighHistory(lmp, narg, arg) {
   if (strcmp(style, "elfric/history/exact") != 0) return;
   if (dnum != 1) error->all(FLERR, "fix elfric/history/exact: {} values per contact, but holds 1 (a handle)", dnum);
-  exact_ = std::make_unique<elfric::lammps::exact_store>();
+  exact_ = std::make_unique<elfric::lammps::exact_store>(domain->dimension);
 }
 
 // Doubles of atom i's partner list: the count, and per partner its tag and packed state.
@@ -60,7 +61,7 @@ int FixElfricHistory::unpack_partners(int i, const double* buf, bool allocate) {
       std::size_t m = 1;
       for (int k = 0; k < count; k++) {
         placeholders_[1 + 2 * k] = buf[m];
-        m += 1 + elfric::lammps::packed_doubles_of(static_cast<std::size_t>(buf[m + 1]));
+        m += 1 + exact_->packed_size(&buf[m + 1]);
       }
       FixNeighHistory::unpack_exchange(i, placeholders_.data());
       npartner[i] = 0;

@@ -22,7 +22,7 @@
 // the arithmetic is the same, bit for bit, from either side. Force on i: F_n n + s F_t,a; torque
 // −r_i n × F_t,i on i and −r_j n × F_t,i on j.
 //
-// capacity exact (2D): the contact's slot holds the handle of an exact state of variable size in the
+// capacity exact: the contact's slot holds the handle of an exact state of variable size in the
 // history fix's exact_store; the fix packs the states wherever the slot's doubles leave the rank.
 #include "pair_elfric.h"
 
@@ -349,8 +349,7 @@ inline void PairElfric::contact_3d(const contact_pair& p, const el::contact_mate
   const double s = atom->tag[i] < atom->tag[j] ? 1.0 : -1.0;  // +1: i is the pair's first body a
   const double n[3] = {p.del[0] / p.r, p.del[1] / p.r, p.del[2] / p.r};
   const double normal[3] = {s * n[0], s * n[1], s * n[2]};
-  if (p.fresh) el::reset_state_3d(m, state, normal);
-  double* target = working(state, advance);
+  if (p.fresh && !exact_) el::reset_state_3d(m, state, normal);
   double lever[3], dv[3];  // r_i ω_i + r_j ω_j; v_i − v_j
   for (int k = 0; k < 3; k++) lever[k] = radius[i] * omega[i][k] + radius[j] * omega[j][k], dv[k] = v[i][k] - v[j][k];
   const double rolled[3] = {lever[1] * n[2] - lever[2] * n[1], lever[2] * n[0] - lever[0] * n[2],
@@ -362,7 +361,12 @@ inline void PairElfric::contact_3d(const contact_pair& p, const el::contact_mate
   const double zeta = radius[i] + radius[j] - p.r;
   el::contact_force_3d out{};
   try {
-    out = el::step_contact_3d(m, bodies.relative_radius, target, zeta, {normal, slip, spin});
+    const el::contact_motion motion{normal, slip, spin};
+    if (!exact_) out = el::step_contact_3d(m, bodies.relative_radius, working(state, advance), zeta, motion);
+    else {
+      if (p.fresh) state[0] = exact_->acquire_3d(normal);
+      out = el::step_exact_3d(m, bodies.relative_radius, *exact_, state[0], zeta, motion, !advance);
+    }
   } catch (const std::exception& e) {
     error->one(FLERR, "pair_style elfric: contact of atoms {} and {}: {}", atom->tag[i], atom->tag[j], e.what());
   }
@@ -398,9 +402,10 @@ void PairElfric::release_exact(double* state) {
   state[0] = 0;
 }
 
-el::contact_report PairElfric::report_2d(int i, int j, const el::contact_material& m, const double* state) {
+el::contact_report PairElfric::report_of(int i, int j, const el::contact_material& m, const double* state) {
   const double radius = bodies_of(i, j, m).relative_radius;
   try {
+    if (three_d_) return exact_ ? el::report_exact_3d(*exact_, state[0]) : el::report_contact_3d(m, state);
     return exact_ ? el::report_exact(m, radius, *exact_, state[0]) : el::report_contact(m, radius, state);
   } catch (const std::exception& e) {
     error->one(FLERR, "pair_style elfric: contact of atoms {} and {}: {}", atom->tag[i], atom->tag[j], e.what());
@@ -428,7 +433,7 @@ double PairElfric::single(int i, int j, int itype, int jtype, double rsq, double
   const double* state = rsq < radsum * radsum ? history_of(i, j) : nullptr;
   if (!state) return 0;
   const el::contact_material& m = material(itype, jtype);
-  const auto rep = three_d_ ? el::report_contact_3d(m, state) : report_2d(i, j, m, state);
+  const auto rep = report_of(i, j, m, state);
   svector[FX] = rep.tangential_force;
   svector[STICK_LEVEL] = rep.stick_level;
   svector[BANDS] = rep.bands;

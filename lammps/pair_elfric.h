@@ -60,7 +60,7 @@ class PairElfric : public Pair {
                                            double relative_radius, double* state, double zeta, double xi_increment,
                                            bool advance);
   void release_exact(double* state);
-  elfric::lammps::contact_report report_2d(int i, int j, const elfric::lammps::contact_material& m, const double* state);
+  elfric::lammps::contact_report report_of(int i, int j, const elfric::lammps::contact_material& m, const double* state);
   template <int Dim>  // 2: forces in xy, torques about z; 3: all components (fixed at compile time: the 2D step is hot)
   void apply(const contact_pair& p, const double* f_i, const double* torque_i, const double* torque_j,
              double dissipation);
@@ -74,7 +74,7 @@ class PairElfric : public Pair {
   std::vector<elfric::lammps::contact_material> materials_;  // (ntypes+1)², by type pair
   std::vector<double> scratch_;                              // setup forces leave the memory alone
   FixElfricHistory* history_ = nullptr;
-  elfric::lammps::exact_store* exact_ = nullptr;  // capacity exact: the history fix's states (2D)
+  elfric::lammps::exact_store* exact_ = nullptr;  // capacity exact: the history fix's states
   bool exchange_ = true;
   bool dissipation_ = true;  // track the friction work (compute pair, compute pair/local p4)  // false: migrating atoms lose their contacts' memory (negative control)
   elfric::lammps::contact_material& material(int i, int j);

@@ -1,8 +1,8 @@
 # SPDX-License-Identifier: MIT
-# elfric-lammps (issue 14): the oblique impact against elfric's scene (2D, also with capacity exact,
-# and 3D with the plane of impact turned), Chung & Ooi's two-sphere tests against `elfric chung-ooi`
+# elfric-lammps (issue 14): the oblique impact against elfric's scene (2D, and 3D with the plane of
+# impact turned; both also with capacity exact), Chung & Ooi's two-sphere tests against `elfric chung-ooi`
 # (issue 16), 2 MPI ranks against 1 (with its negative control) and write_restart/read_restart in 2D
-# (fixed and exact memory) and 3D, the refusals: Release build only (elfric-lammps is not built
+# and 3D (fixed and exact memory), the refusals: Release build only (elfric-lammps is not built
 # with sanitizers). The elfric side (contact_model, the exact store too) in every build.
 add_executable(elfric_lammps_contact_tests test_contact_model.cpp)
 target_link_libraries(elfric_lammps_contact_tests PRIVATE elfric_lammps_contact elfric::elfric Catch2::Catch2WithMain)
@@ -25,6 +25,8 @@ if(Python3_FOUND AND TARGET elfric_cli)
   # capacity exact against the scene with exact memory; capacity 4 must merge where exact does not
   add_test(NAME lammps.exact_scene
            COMMAND ${Python3_EXECUTABLE} ${check} exact $<TARGET_FILE:elfric_cli> $<TARGET_FILE:elfric_lammps> ${impact_input})
+  add_test(NAME lammps.exact_scene_3d
+           COMMAND ${Python3_EXECUTABLE} ${check} exact3d $<TARGET_FILE:elfric_cli> $<TARGET_FILE:elfric_lammps> ${impact_3d_input})
   add_test(NAME lammps.impact_scene_3d
            COMMAND ${Python3_EXECUTABLE} ${check} scene3d $<TARGET_FILE:elfric_cli> $<TARGET_FILE:elfric_lammps> ${impact_3d_input})
 endif()
@@ -38,6 +40,8 @@ if(Python3_FOUND)
   add_test(NAME lammps.restart COMMAND ${Python3_EXECUTABLE} ${check} restart $<TARGET_FILE:elfric_lammps> ${impact_input})
   add_test(NAME lammps.restart_exact
            COMMAND ${Python3_EXECUTABLE} ${check} restart $<TARGET_FILE:elfric_lammps> ${impact_input} capacity=exact)
+  add_test(NAME lammps.restart_exact_3d
+           COMMAND ${Python3_EXECUTABLE} ${check} restart $<TARGET_FILE:elfric_lammps> ${impact_3d_input} ${turned} capacity=exact)
   add_test(NAME lammps.restart_3d
            COMMAND ${Python3_EXECUTABLE} ${check} restart $<TARGET_FILE:elfric_lammps> ${impact_3d_input} ${turned})
 endif()
@@ -46,6 +50,8 @@ if(Python3_FOUND AND ELFRIC_MPIRUN)
            COMMAND ${Python3_EXECUTABLE} ${check} mpi $<TARGET_FILE:elfric_lammps> ${impact_input} ${ELFRIC_MPIRUN})
   add_test(NAME lammps.mpi_two_ranks_exact
            COMMAND ${Python3_EXECUTABLE} ${check} mpi $<TARGET_FILE:elfric_lammps> ${impact_input} ${ELFRIC_MPIRUN} capacity=exact)
+  add_test(NAME lammps.mpi_two_ranks_exact_3d
+           COMMAND ${Python3_EXECUTABLE} ${check} mpi $<TARGET_FILE:elfric_lammps> ${impact_3d_input} ${ELFRIC_MPIRUN} ${turned} capacity=exact)
   add_test(NAME lammps.mpi_two_ranks_3d
            COMMAND ${Python3_EXECUTABLE} ${check} mpi $<TARGET_FILE:elfric_lammps> ${impact_3d_input} ${ELFRIC_MPIRUN} ${turned})
 endif()

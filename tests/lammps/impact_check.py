@@ -5,6 +5,7 @@
 Usage: impact_check.py scene ELFRIC ELFRIC_LAMMPS INPUT [--table]
        impact_check.py scene3d ELFRIC ELFRIC_LAMMPS INPUT_3D
        impact_check.py exact ELFRIC ELFRIC_LAMMPS INPUT
+       impact_check.py exact3d ELFRIC ELFRIC_LAMMPS INPUT_3D
        impact_check.py mpi ELFRIC_LAMMPS INPUT MPIRUN [NAME=VALUE ...]
        impact_check.py restart ELFRIC_LAMMPS INPUT [NAME=VALUE ...]
 scene: runs `elfric impact --bodies equal` (two equal steel spheres, Hertz, f = 0.3, capacity 16) and
@@ -21,6 +22,9 @@ exact: impact.in with `capacity exact` against the scene with exact memory (`--c
 1e-6; at capacity 4 the same input must differ from that scene by more than 1e-6 (its memory
 merges); and the contacts at step 1500 (compute pair/local): with exact memory every error bound
 0 and some contact holding more than 4 bands, at capacity 4 some error bound > 0.
+exact3d: impact_3d.in with `capacity exact` (2000 steps per contact, where capacity 64 would fill)
+in the xz plane and turned in 3D, each against the scene with exact memory and against each
+other, to 1e-6.
 mpi: the pairs drift across the ranks' boundary in mid-contact (drift 2); with newton_pair on and
 off, 2 ranks must give the
 1-rank result to round-off (1e-12 in psi_out), and 2 ranks without the exchange of the memory
@@ -159,6 +163,20 @@ def check_exact(elfric, lammps, script):
     return 0 if ok else 1
 
 
+def check_exact_3d(elfric, lammps, script):
+    ok = True
+    with tempfile.TemporaryDirectory() as workdir:
+        exact = ["-var", "capacity", "exact"]
+        plain = lammps_psi_out(lammps, script, DT, "elfric", workdir, extra=exact)
+        turned = lammps_psi_out(lammps, script, DT, "elfric", workdir, extra=exact + TURNED)
+        scene = scene_psi_out(elfric, sorted(plain), capacity=0)
+        for name, got in (("xz plane", plain), ("turned plane", turned), ("turned vs xz plane", turned)):
+            d = largest_difference(got, plain if name == "turned vs xz plane" else scene)
+            print(f"3D, capacity exact, {name}: largest |psi_out difference| = {d:.3e} (<= {TOLERANCE:g})")
+            ok = ok and d <= TOLERANCE
+    return 0 if ok else 1
+
+
 def check_mpi(lammps, script, mpirun, extra=()):
     launch = [mpirun, "-np", "2", "--oversubscribe"] + (["--allow-run-as-root"] if os.geteuid() == 0 else [])
     ok = True
@@ -205,6 +223,8 @@ def main():
         return check_restart(os.path.abspath(sys.argv[2]), os.path.abspath(sys.argv[3]), variables(sys.argv[4:]))
     if mode == "exact":
         return check_exact(*(os.path.abspath(p) for p in sys.argv[2:5]))
+    if mode == "exact3d":
+        return check_exact_3d(*(os.path.abspath(p) for p in sys.argv[2:5]))
     if mode == "scene3d":
         return check_scene_3d(*(os.path.abspath(p) for p in sys.argv[2:5]))
     elfric, lammps, script = (os.path.abspath(p) for p in sys.argv[2:5])

@@ -2,9 +2,9 @@
 # SPDX-License-Identifier: MIT
 # elfric-lammps refuses what it cannot do, each with a message that says why: 3D input without
 # atom IDs (the memory is kept from the atom of the lower ID), a missing 'comm_modify vel yes', a
-# bad capacity (and capacity exact in 3D), a restitution outside (0.01, 1], an unknown tension mode, a plane type not in the
+# bad capacity, a restitution outside (0.01, 1], an unknown tension mode, a plane type not in the
 # pair, a plane whose atoms are not frozen. 3D input itself runs (two overlapping spheres), and so
-# does 2D input with capacity exact.
+# does input with capacity exact in 2D and 3D.
 set -uo pipefail
 lmp=$1
 work=$(mktemp -d)
@@ -42,18 +42,19 @@ if ! "$lmp" -in "$work/in3" -log none > "$work/out" 2>&1 || grep -q ERROR "$work
   echo "FAIL: 3D input must run:"; cat "$work/out"; exit 1
 fi
 echo "ok: 3D input runs"
-scene 2 "comm_modify vel yes" "capacity exact" > "$work/in2"
-if ! "$lmp" -in "$work/in2" -log none > "$work/out" 2>&1 || grep -q ERROR "$work/out"; then
-  echo "FAIL: 2D input with capacity exact must run:"; cat "$work/out"; exit 1
-fi
-echo "ok: 2D input with capacity exact runs"
+for dim in 2 3; do
+  scene $dim "comm_modify vel yes" "capacity exact" > "$work/in_exact"
+  if ! "$lmp" -in "$work/in_exact" -log none > "$work/out" 2>&1 || grep -q ERROR "$work/out"; then
+    echo "FAIL: ${dim}D input with capacity exact must run:"; cat "$work/out"; exit 1
+  fi
+  echo "ok: ${dim}D input with capacity exact runs"
+done
 scene 3 "comm_modify vel yes
 atom_modify id no" "" | expect "3D without atom IDs" "dimension 3 needs atom IDs .*'atom_modify id no' is not supported"
 scene 2 "" "" | expect "no ghost velocities" "add 'comm_modify vel yes'"
 scene 2 "comm_modify vel yes" "capacity 5" | expect "capacity 5" "capacity = '5' must be one of 4, 8, 16, 32, 64 or exact"
 scene 2 "comm_modify vel yes" "capacity 0" | expect "capacity 0" "capacity = '0' must be one of 4, 8, 16, 32, 64 or exact"
 scene 2 "comm_modify vel yes" "capacity inexact" | expect "capacity inexact" "capacity = 'inexact' must be one of 4, 8, 16, 32, 64 or exact"
-scene 3 "comm_modify vel yes" "capacity exact" | expect "capacity exact in 3D" "capacity exact is available in dimension 2 only: the 3D contact keeps"
 scene 2 "comm_modify vel yes" "exchange maybe" | expect "exchange maybe" "exchange = 'maybe' must be yes or no"
 scene 2 "comm_modify vel yes" "" "restitution 1.5" | expect "restitution 1.5" "restitution e = 1.5, but must be in (0.01, 1]"
 scene 2 "comm_modify vel yes" "" "restitution 0" | expect "restitution 0" "restitution e = 0, but must be in (0.01, 1]"

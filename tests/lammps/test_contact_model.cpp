@@ -31,8 +31,13 @@ void* operator new(std::size_t size) {
   if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
   throw std::bad_alloc();
 }
+void* operator new(std::size_t size, const std::nothrow_t&) noexcept {
+  ++allocations;
+  return std::malloc(size == 0 ? 1 : size);
+}
 void operator delete(void* p) noexcept { std::free(p); }
 void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+void operator delete(void* p, const std::nothrow_t&) noexcept { std::free(p); }
 
 namespace {
 constexpr double E = 2.1e11, NU = 0.3, F = 0.3, R = 0.005;
@@ -363,13 +368,19 @@ TEST_CASE("exact capacity parsed and stored") {
       CHECK_THAT(e.what(), Catch::Contains(std::string("capacity = '") + bad + "'"));
     }
   CHECK(el::state_doubles(el::exact_capacity) == 1);  // the handle
+  CHECK(el::state_doubles_3d(el::exact_capacity) == 1);
   CHECK(exact_steel().capacity == el::exact_capacity);
   try {
-    el::state_doubles_3d(el::exact_capacity);
-    FAIL("3D exact accepted");
+    el::exact_store bad(1);
+    FAIL("a 1D store");
   } catch (const std::invalid_argument& e) {
-    CHECK_THAT(e.what(), Catch::Contains("dimension 2 only"));
+    CHECK_THAT(e.what(), Catch::Contains("dimension = 1"));
   }
+  el::exact_store flat(2), spatial(3);
+  const double n[3] = {1, 0, 0};
+  CHECK_THROWS_AS(flat.acquire_3d(n), std::invalid_argument);
+  CHECK_THROWS_AS(spatial.acquire(), std::invalid_argument);
+  CHECK_THROWS_AS(el::step_exact(exact_steel(), R, spatial, spatial.acquire_3d(n), 1e-6, 0), std::invalid_argument);
 }
 
 TEST_CASE("exact steps equal the engine's exact state") {
@@ -377,7 +388,7 @@ TEST_CASE("exact steps equal the engine's exact state") {
   // dynamic_state, bitwise, with error bound 0; capacity 4 on the same path reports a bound > 0.
   const auto m = exact_steel(), m4 = steel(4);
   const auto engine = engine_of(m);
-  el::exact_store store;
+  el::exact_store store(2);
   const double h = store.acquire();
   auto four = slot(m4);
   elfric::dynamic_state exact;
@@ -409,7 +420,7 @@ TEST_CASE("exact steps equal the engine's exact state") {
 TEST_CASE("exact state packed and unpacked continues bitwise") {
   // What exchange, newton's reverse communication and restart files do to an exact contact.
   const auto m = exact_steel();
-  el::exact_store here, there;
+  el::exact_store here(2), there(2);
   const double h = here.acquire();
   const auto path = random_path(29, 600);
   double moved = 0;
@@ -417,8 +428,9 @@ TEST_CASE("exact state packed and unpacked continues bitwise") {
     if (k == 300) {
       const auto bands = el::report_exact(m, R, here, h).bands;
       std::vector<double> buf(here.packed_doubles(h));
-      CHECK(buf.size() == el::packed_doubles_of(static_cast<std::size_t>(bands)));
+      CHECK(buf.size() == 9 + 5 * static_cast<std::size_t>(bands));  // contact_model.hpp's layout
       CHECK(here.pack(h, buf.data()) == buf.size());
+      CHECK(here.packed_size(buf.data()) == buf.size());
       std::size_t used = 0;
       moved = there.unpack(buf.data(), &used);
       CHECK(used == buf.size());
@@ -437,7 +449,7 @@ TEST_CASE("exact state packed and unpacked continues bitwise") {
 
 TEST_CASE("exact store: handles, sweep, clone, scratch steps") {
   const auto m = exact_steel();
-  el::exact_store store;
+  el::exact_store store(2);
   const double a = store.acquire(), b = store.acquire();
   CHECK(a > 0);
   CHECK(a != b);
@@ -477,7 +489,7 @@ TEST_CASE("warmed-up exact contact does not allocate") {
   // The bands' vector keeps its capacity: a contact walking a path again on a reused state (and
   // setup's scratch copy, once grown) allocates nothing; the first walk's growth is amortised.
   const auto m = exact_steel();
-  el::exact_store store;
+  el::exact_store store(2);
   // Reversals of decreasing amplitude at a fixed approach: every step adds a band.
   std::vector<segment> path{{1e-6, 0}};
   for (int k = 0; k < 1000; ++k) path.push_back({1e-6, (k % 2 ? -1 : 1) * 1e-8 * (1000 - k) / 1000});
@@ -501,4 +513,45 @@ TEST_CASE("warmed-up exact contact does not allocate") {
   el::step_exact(m, R, store, h, path.back().zeta, 0, true);
   CHECK(allocations.load() == again);
   CHECK(el::report_exact(m, R, store, h).bands == bands);
+}
+
+TEST_CASE("exact 3D state equals capacity 64 until it fills, and survives packing") {
+  // The exact 3D store against the fixed slot of capacity 64 on a random path (turning normal,
+  // spin) that never fills 64 bands: the same engine and frame code, so bitwise equal; a state
+  // packed at step 100 (15 + 6n doubles, contact_model.hpp) continues bitwise in another store.
+  const auto m = exact_steel(), m64 = steel(64);
+  const v3 n0{0, 0.6, 0.8}, axis{0.48, 0.6, -0.64};
+  el::exact_store here(3), there(3);
+  const double h = here.acquire_3d(n0.data());
+  auto fixed = slot_3d(m64, n0);
+  double moved = 0;
+  const auto path = random_path_3d(41, 200);
+  for (std::size_t k = 0; k < path.size(); ++k) {
+    const v3 n = rotated(n0, axis, 0.01 * static_cast<double>(k)), spin = scaled(0.01, axis);
+    if (k == 100) {
+      std::vector<double> buf(here.packed_doubles(h));
+      const auto bands = static_cast<std::size_t>(el::report_exact_3d(here, h).bands);
+      CHECK(buf.size() == 15 + 6 * bands);
+      CHECK(here.pack(h, buf.data()) == buf.size());
+      std::size_t used = 0;
+      moved = there.unpack(buf.data(), &used);
+      CHECK(used == buf.size());
+    }
+    const el::contact_motion motion{n.data(), path[k].slip.data(), spin.data()};
+    const auto a = el::step_exact_3d(m, R, here, h, path[k].zeta, motion);
+    const auto b = step_3d(m64, fixed, path[k].zeta, n, path[k].slip, spin);
+    REQUIRE(std::memcmp(&a, &b, sizeof a) == 0);
+    REQUIRE(el::report_contact_3d(m64, fixed.data()).bands < 64);
+    if (k >= 100) {
+      const auto c = el::step_exact_3d(m, R, there, moved, path[k].zeta, motion);
+      REQUIRE(std::memcmp(&a, &c, sizeof a) == 0);
+    }
+  }
+  const auto rep = el::report_exact_3d(here, h);
+  CHECK(rep.bands == el::report_contact_3d(m64, fixed.data()).bands);
+  CHECK(rep.error_bound == -1);
+  // A scratch step leaves the state alone.
+  const v3 none{0, 0, 0}, slip{0, 1e-7, 0};
+  el::step_exact_3d(m, R, here, h, 1e-6, {n0.data(), slip.data(), none.data()}, true);
+  CHECK(el::report_exact_3d(here, h).tangential_force == rep.tangential_force);
 }
