@@ -67,7 +67,10 @@ const State& state_in(const double* slot) noexcept {
 
 tangential_law<hertz_law> engine(const contact_material& m, double relative_radius) {
   return tangential_law<hertz_law>(hertz_law(m.effective_modulus, relative_radius), m.friction, m.kappa,
-                                   history_options{.merge_tolerance = 0, .track_dissipation = m.track_dissipation});
+                                   history_options{.merge_tolerance = 0,
+                                                   .track_dissipation = m.track_dissipation,
+                                                   .full_stack_merge = m.force_relative_merge ? merge_rule::force_relative
+                                                                                              : merge_rule::least_bound});
 }
 
 vector_tangential_law<hertz_law> vector_engine(const contact_material& m, double relative_radius) {

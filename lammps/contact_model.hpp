@@ -20,6 +20,9 @@ struct contact_material {
   double kappa;              ///< compliance ratio κ (default (2 − ν)/(2(1 − ν)) of the bodies)
   int capacity;              ///< bands kept per contact: 4, 8, 16, 32 or 64; exact_capacity: unbounded
   bool track_dissipation;    ///< the engine's exact friction work per step (about 2x the cost of a step)
+  /// How a full fixed stack merges (2D only): false, merge_rule::least_bound (the default);
+  /// true, merge_rule::force_relative, for impacts (docs/history.md, "Accuracy against speed: merging").
+  bool force_relative_merge = false;
   double restitution = 1;    ///< the prescribed normal restitution e (1: elastic, no damping)
   double damping_alpha = 0;  ///< Tsuji's α for e, from elfric's exact e(α) (models/restitution.hpp)
   bool clip_tension = false;  ///< the total normal force is max(0, F_e + F_d)

@@ -93,15 +93,23 @@ el::contact_material& PairElfric::material(int i, int j) {
   return materials_[static_cast<std::size_t>(i * (atom->ntypes + 1) + j)];
 }
 
-// pair_style elfric [capacity N|exact] [dissipation yes|no] [exchange yes|no]
+// pair_style elfric [capacity N|exact] [dissipation yes|no] [exchange yes|no] [merge least_bound|force_relative]
 void PairElfric::settings(int narg, char** arg) {
   capacity_ = 16;
   exchange_ = dissipation_ = true;
+  force_relative_ = false;
   for (int iarg = 0; iarg < narg; iarg += 2) {
     const bool is_switch = strcmp(arg[iarg], "exchange") == 0 || strcmp(arg[iarg], "dissipation") == 0;
-    if (iarg + 1 >= narg || (!is_switch && strcmp(arg[iarg], "capacity") != 0))
-      error->all(FLERR, "pair_style elfric: expected 'capacity N|exact', 'dissipation yes|no' or 'exchange yes|no', got '{}'",
-                 arg[iarg]);
+    const bool is_merge = strcmp(arg[iarg], "merge") == 0;
+    if (iarg + 1 >= narg || (!is_switch && !is_merge && strcmp(arg[iarg], "capacity") != 0))
+      error->all(FLERR, "pair_style elfric: expected 'capacity N|exact', 'dissipation yes|no', 'exchange yes|no' or "
+                 "'merge least_bound|force_relative', got '{}'", arg[iarg]);
+    if (is_merge) {
+      if (strcmp(arg[iarg + 1], "least_bound") != 0 && strcmp(arg[iarg + 1], "force_relative") != 0)
+        error->all(FLERR, "pair_style elfric: merge = '{}' must be least_bound or force_relative", arg[iarg + 1]);
+      force_relative_ = strcmp(arg[iarg + 1], "force_relative") == 0;
+      continue;
+    }
     if (is_switch) {
       if (strcmp(arg[iarg + 1], "yes") != 0 && strcmp(arg[iarg + 1], "no") != 0)
         error->all(FLERR, "pair_style elfric: {} = '{}' must be yes or no", arg[iarg], arg[iarg + 1]);
@@ -161,6 +169,7 @@ void PairElfric::coeff(int narg, char** arg) {
   try {
     m = el::make_material(young, poisson, friction, o.kappa, capacity_, dissipation_, o.plane != 0);
     el::set_restitution(m, o.restitution, o.clip_tension);
+    m.force_relative_merge = force_relative_;
   } catch (const std::invalid_argument& e) {
     error->all(FLERR, "pair_coeff for elfric: {}", e.what());
   }
@@ -183,8 +192,14 @@ void PairElfric::init_style() {
     error->all(FLERR, "pair_style elfric requires ghost velocities: add 'comm_modify vel yes'");
   for (int i = 1; i <= atom->ntypes; i++)
     for (int j = i; j <= atom->ntypes; j++)
-      if (material(i, j).capacity != capacity_ || material(i, j).track_dissipation != dissipation_)
+      if (material(i, j).capacity != capacity_ || material(i, j).track_dissipation != dissipation_ ||
+          material(i, j).force_relative_merge != force_relative_)
         error->all(FLERR, "pair_style elfric: settings changed after pair_coeff {} {}: repeat the pair_coeff", i, j);
+  // Only the scalar engine's fixed stacks merge by a rule: exact memory never merges, and the
+  // two-component engine has one way to merge (docs/vector.md).
+  if (force_relative_ && (three_d_ || capacity_ == el::exact_capacity))
+    error->all(FLERR, "pair_style elfric: merge force_relative needs a fixed capacity in dimension 2 (here {}{})",
+               three_d_ ? "dimension 3" : "dimension 2", capacity_ == el::exact_capacity ? ", capacity exact" : "");
 
   check_planes();
   try {
@@ -443,19 +458,20 @@ double PairElfric::single(int i, int j, int itype, int jtype, double rsq, double
 }
 
 void PairElfric::write_restart_settings(FILE* fp) {
-  const int settings[3] = {capacity_, dissipation_, exchange_};
-  fwrite(settings, sizeof(int), 3, fp);
+  const int settings[4] = {capacity_, dissipation_, exchange_, force_relative_};
+  fwrite(settings, sizeof(int), 4, fp);
 }
 void PairElfric::read_restart_settings(FILE* fp) {
-  int settings[3];
-  if (comm->me == 0) utils::sfread(FLERR, settings, sizeof(int), 3, fp, nullptr, error);
-  MPI_Bcast(settings, 3, MPI_INT, 0, world);
+  int settings[4];
+  if (comm->me == 0) utils::sfread(FLERR, settings, sizeof(int), 4, fp, nullptr, error);
+  MPI_Bcast(settings, 4, MPI_INT, 0, world);
   capacity_ = settings[0];
   dissipation_ = settings[1] != 0;
   exchange_ = settings[2] != 0;
+  force_relative_ = settings[3] != 0;
 }
 
-// LAMMPS calls only write_restart/read_restart: the settings (capacity, dissipation, exchange) go first.
+// LAMMPS calls only write_restart/read_restart: the settings (capacity, dissipation, exchange, merge) go first.
 void PairElfric::write_restart(FILE* fp) {
   write_restart_settings(fp);
   for (int i = 1; i <= atom->ntypes; i++)

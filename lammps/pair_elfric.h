@@ -75,8 +75,9 @@ class PairElfric : public Pair {
   std::vector<double> scratch_;                              // setup forces leave the memory alone
   FixElfricHistory* history_ = nullptr;
   elfric::lammps::exact_store* exact_ = nullptr;  // capacity exact: the history fix's states
-  bool exchange_ = true;
-  bool dissipation_ = true;  // track the friction work (compute pair, compute pair/local p4)  // false: migrating atoms lose their contacts' memory (negative control)
+  bool exchange_ = true;         // false: migrating atoms lose their contacts' memory (negative control)
+  bool force_relative_ = false;  // merge force_relative (2D fixed capacities)
+  bool dissipation_ = true;      // track the friction work (compute pair, compute pair/local p4)
   elfric::lammps::contact_material& material(int i, int j);
 };
 

@@ -40,8 +40,16 @@ if(Python3_FOUND AND TARGET elfric_cli)
            COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/chung_ooi_check.py $<TARGET_FILE:elfric_cli>
                    $<TARGET_FILE:elfric_lammps> ${PROJECT_SOURCE_DIR}/lammps/examples/chung_ooi.in --dimension 3)
 endif()
+if(Python3_FOUND AND TARGET elfric_cli)
+  # pair_style elfric ... merge force_relative against `elfric impact --merge-rule force_relative`
+  add_test(NAME lammps.merge_rule
+           COMMAND ${Python3_EXECUTABLE} ${check} merge $<TARGET_FILE:elfric_cli> $<TARGET_FILE:elfric_lammps> ${impact_input})
+endif()
 if(Python3_FOUND)
   add_test(NAME lammps.restart COMMAND ${Python3_EXECUTABLE} ${check} restart $<TARGET_FILE:elfric_lammps> ${impact_input})
+  # the restart file keeps the merge rule (capacity 4: a merge on most loading steps)
+  add_test(NAME lammps.restart_merge
+           COMMAND ${Python3_EXECUTABLE} ${check} restart $<TARGET_FILE:elfric_lammps> ${impact_input} capacity=4 merge=force_relative)
   add_test(NAME lammps.restart_exact
            COMMAND ${Python3_EXECUTABLE} ${check} restart $<TARGET_FILE:elfric_lammps> ${impact_input} capacity=exact)
   add_test(NAME lammps.restart_exact_3d

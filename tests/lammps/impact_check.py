@@ -6,6 +6,7 @@ Usage: impact_check.py scene ELFRIC ELFRIC_LAMMPS INPUT [--table]
        impact_check.py scene3d ELFRIC ELFRIC_LAMMPS INPUT_3D
        impact_check.py exact ELFRIC ELFRIC_LAMMPS INPUT
        impact_check.py exact3d ELFRIC ELFRIC_LAMMPS INPUT_3D
+       impact_check.py merge ELFRIC ELFRIC_LAMMPS INPUT
        impact_check.py mpi ELFRIC_LAMMPS INPUT MPIRUN [NAME=VALUE ...]
        impact_check.py restart ELFRIC_LAMMPS INPUT [NAME=VALUE ...]
 scene: runs `elfric impact --bodies equal` (two equal steel spheres, Hertz, f = 0.3, capacity 16) and
@@ -25,6 +26,9 @@ merges); and the contacts at step 1500 (compute pair/local): with exact memory e
 exact3d: impact_3d.in with `capacity exact` (2000 steps per contact, where capacity 64 would fill)
 in the xz plane and turned in 3D, each against the scene with exact memory and against each
 other, to 1e-6.
+merge: impact.in with `merge force_relative` at capacities 4 and 16 against the scene with
+`--merge-rule force_relative` at the same capacity, to 2e-3 (MERGE_TOLERANCE: why not 1e-6), and
+at capacity 4 the two rules must differ by more than ten times that (the keyword reaches the engine).
 mpi: the pairs drift across the ranks' boundary in mid-contact (drift 2); with newton_pair on and
 off, 2 ranks must give the
 1-rank result to round-off (1e-12 in psi_out), and 2 ranks without the exchange of the memory
@@ -46,11 +50,13 @@ KAPPA = (2 - NU) / (2 * (1 - NU))
 TOLERANCE = 1e-6
 
 
-def elfric_scene(elfric, psi, trace=False, capacity=16, steps=2000):
+def elfric_scene(elfric, psi, trace=False, capacity=16, steps=2000, merge=None):
     """elfric's own scene: its rows for the incidences psi (or the trace of the first)."""
     args = [elfric, "impact", "--law", "hertz", "--param", f"R={R / 2!r}", "--body", f"E={E!r},nu={NU!r}",
             "--mass", repr(M), "--bodies", "equal", "--friction", repr(F), "--vn", repr(VN),
             "--capacity", str(capacity), "--steps", str(steps), "--psi", ",".join(map(repr, psi))]
+    if merge:
+        args += ["--merge-rule", merge]
     if trace:
         args.append("--trace")
     out = subprocess.run(args, check=True, capture_output=True, text=True).stdout
@@ -177,6 +183,36 @@ def check_exact_3d(elfric, lammps, script):
     return 0 if ok else 1
 
 
+# LAMMPS's overlap r_i + r_j - |x_i - x_j| carries round-off of about 1e-9 of the tiny approach,
+# and where a merge has near-tied candidates (sticking impacts: the loading bands' weights are
+# nearly equal) that round-off decides which pair merges. The width-weighted merges of
+# force_relative move F_x when they happen, so a different choice moves psi_out: measured 8.2e-5
+# (capacity 4) and 6.8e-4 (16) against the scene, and LAMMPS's own psi_out moves by up to 9e-4
+# when only v_n (and with it the round-off) changes, where the scene's does not (Hertz is
+# self-similar). Exact memory has no choice to make and agrees to 2e-7 at every v_n.
+MERGE_TOLERANCE = 2e-3
+
+
+def check_merge(elfric, lammps, script):
+    ok = True
+    with tempfile.TemporaryDirectory() as workdir:
+        for capacity in ("4", "16"):
+            relative = lammps_psi_out(lammps, script, DT, "elfric", workdir,
+                                      extra=["-var", "capacity", capacity, "-var", "merge", "force_relative"])
+            scene = scene_psi_out(elfric, sorted(relative), capacity=int(capacity), merge="force_relative")
+            d = largest_difference(relative, scene)
+            print(f"capacity {capacity}, merge force_relative: largest |psi_out - psi_out(elfric impact "
+                  f"--merge-rule force_relative)| = {d:.3e} (<= {MERGE_TOLERANCE:g})")
+            ok = ok and d <= MERGE_TOLERANCE
+            if capacity == "4":  # where the rules differ most (at 16 by 2.5e-3, too close to the tolerance)
+                least = lammps_psi_out(lammps, script, DT, "elfric", workdir, extra=["-var", "capacity", capacity])
+                d = largest_difference(relative, least)
+                print(f"capacity 4: largest |psi_out(force_relative) - psi_out(least_bound)| = {d:.3e} "
+                      f"(must exceed 10 x {MERGE_TOLERANCE:g}: the keyword reaches the engine)")
+                ok = ok and d > 10 * MERGE_TOLERANCE
+    return 0 if ok else 1
+
+
 def check_mpi(lammps, script, mpirun, extra=()):
     launch = [mpirun, "-np", "2", "--oversubscribe"] + (["--allow-run-as-root"] if os.geteuid() == 0 else [])
     ok = True
@@ -225,6 +261,8 @@ def main():
         return check_exact(*(os.path.abspath(p) for p in sys.argv[2:5]))
     if mode == "exact3d":
         return check_exact_3d(*(os.path.abspath(p) for p in sys.argv[2:5]))
+    if mode == "merge":
+        return check_merge(*(os.path.abspath(p) for p in sys.argv[2:5]))
     if mode == "scene3d":
         return check_scene_3d(*(os.path.abspath(p) for p in sys.argv[2:5]))
     elfric, lammps, script = (os.path.abspath(p) for p in sys.argv[2:5])

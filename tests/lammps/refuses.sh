@@ -2,7 +2,7 @@
 # SPDX-License-Identifier: MIT
 # elfric-lammps refuses what it cannot do, each with a message that says why: 3D input without
 # atom IDs (the memory is kept from the atom of the lower ID), a missing 'comm_modify vel yes', a
-# bad capacity, a restitution outside (0.01, 1], an unknown tension mode, a plane type not in the
+# bad capacity, an unknown merge rule or force_relative where nothing merges by a rule (3D, exact), a restitution outside (0.01, 1], an unknown tension mode, a plane type not in the
 # pair, a plane whose atoms are not frozen. 3D input itself runs (two overlapping spheres), and so
 # does input with capacity exact in 2D and 3D.
 set -uo pipefail
@@ -56,6 +56,9 @@ scene 2 "comm_modify vel yes" "capacity 5" | expect "capacity 5" "capacity = '5'
 scene 2 "comm_modify vel yes" "capacity 0" | expect "capacity 0" "capacity = '0' must be one of 4, 8, 16, 32, 64 or exact"
 scene 2 "comm_modify vel yes" "capacity inexact" | expect "capacity inexact" "capacity = 'inexact' must be one of 4, 8, 16, 32, 64 or exact"
 scene 2 "comm_modify vel yes" "exchange maybe" | expect "exchange maybe" "exchange = 'maybe' must be yes or no"
+scene 2 "comm_modify vel yes" "merge fastest" | expect "merge fastest" "merge = 'fastest' must be least_bound or force_relative"
+scene 3 "comm_modify vel yes" "merge force_relative" | expect "merge force_relative in 3D" "merge force_relative needs a fixed capacity in dimension 2 (here dimension 3)"
+scene 2 "comm_modify vel yes" "capacity exact merge force_relative" | expect "merge force_relative, capacity exact" "merge force_relative needs a fixed capacity in dimension 2 (here dimension 2, capacity exact)"
 scene 2 "comm_modify vel yes" "" "restitution 1.5" | expect "restitution 1.5" "restitution e = 1.5, but must be in (0.01, 1]"
 scene 2 "comm_modify vel yes" "" "restitution 0" | expect "restitution 0" "restitution e = 0, but must be in (0.01, 1]"
 scene 2 "comm_modify vel yes" "" "tension maybe" | expect "tension maybe" "tension = 'maybe' must be allow or clip"

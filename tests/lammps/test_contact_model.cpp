@@ -131,6 +131,39 @@ TEST_CASE("steps equal the engine") {
   }
 }
 
+TEST_CASE("force-relative merges equal the engine") {
+  // pair_style elfric ... merge force_relative: the facade with force_relative_merge against
+  // tangential_law with merge_rule::force_relative, bitwise, at capacities that merge on most
+  // steps; the default rule on the same path ends elsewhere (the switch reaches the engine).
+  const auto check = [](auto state) {
+    constexpr int capacity = static_cast<int>(decltype(state.bands)::max_size());
+    auto m = steel(capacity);
+    const auto least = m;
+    m.force_relative_merge = true;
+    auto s = slot(m), s_least = slot(least);
+    const elfric::tangential_law<elfric::hertz_law> engine(
+        elfric::hertz_law(m.effective_modulus, R), F, m.kappa,
+        elfric::history_options{.full_stack_merge = elfric::merge_rule::force_relative});
+    // a loading ramp with random slips (every step pushes a band: the stack is full after N steps),
+    // then the random path (falls, cuts, turning points)
+    std::vector<segment> path;
+    std::mt19937_64 rng(11 + capacity);
+    std::uniform_real_distribution<double> dxi(-4e-9, 4e-9);
+    for (int k = 1; k <= 200; ++k) path.push_back({k * 5e-9, dxi(rng)});
+    for (const auto& step : random_path(11 + capacity, 400)) path.push_back(step);
+    int differ = 0;  // steps where the two rules' F_x differ
+    for (const auto& step : path) {
+      const auto out = el::step_contact(m, R, s.data(), step.zeta, step.dxi);
+      differ += el::step_contact(least, R, s_least.data(), step.zeta, step.dxi).tangential != out.tangential;
+      engine.step(state, step.zeta, state.xi + step.dxi);
+      REQUIRE(out.tangential == state.tangential_force);
+    }
+    CHECK(differ > 0);
+  };
+  check(elfric::fixed_state<4>{});
+  check(elfric::fixed_state<16>{});
+}
+
 TEST_CASE("copied bytes continue the contact") {
   // LAMMPS moves a contact's doubles with memcpy (exchange, restart, newton reverse comm).
   const auto m = steel();
