@@ -160,9 +160,9 @@ contact_force step_contact(const contact_material& m, double relative_radius, do
 contact_report report_contact(const contact_material& m, double relative_radius, const double* slot) noexcept {
   return with_capacity<scalar_slot>(m.capacity, [&]<class State>(std::type_identity<State>) {
     const State& st = state_in<State>(slot);
-    const auto zone = engine(m, relative_radius).slip(st);
-    return contact_report{st.tangential_force, zone.stick_level, static_cast<double>(st.bands.size()),
-                          st.dissipation, st.error_bound};
+    const auto law = engine(m, relative_radius);
+    return contact_report{st.tangential_force, law.slip(st).stick_level, static_cast<double>(st.bands.size()),
+                          st.dissipation, st.error_bound, law.stored_energy(st)};
   });
 }
 
@@ -214,7 +214,7 @@ contact_force_3d step_contact_3d(const contact_material& m, double relative_radi
 contact_report report_contact_3d(const contact_material& m, const double* slot) noexcept {
   return with_capacity<vector_slot>(m.capacity, [&]<class Slot>(std::type_identity<Slot>) {
     const auto& st = state_in<Slot>(slot).memory;
-    return contact_report{norm(st.tangential_force), -1, static_cast<double>(st.bands.size()), st.dissipation, -1};
+    return contact_report{norm(st.tangential_force), -1, static_cast<double>(st.bands.size()), st.dissipation, -1, -1};
   });
 }
 

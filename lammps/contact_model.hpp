@@ -98,13 +98,14 @@ struct contact_force_3d {
 contact_force_3d step_contact_3d(const contact_material& m, double relative_radius, double* slot, double zeta,
                                  const contact_motion& motion);
 
-/// What the compute reports for one contact.
+/// What the compute reports for one contact. stored_energy: the tangential elastic energy the
+/// memory holds (2D: the engine's stored_energy, docs/theory.md; 3D: −1, not available).
 struct contact_report {
-  double tangential_force, stick_level, bands, dissipation, error_bound;
+  double tangential_force, stick_level, bands, dissipation, error_bound, stored_energy;
 };
 contact_report report_contact(const contact_material& m, double relative_radius, const double* slot) noexcept;
 /// A 3D contact: |F|, bands, dissipation; the vector engine keeps neither a stick level nor a
-/// merge error bound, and both are reported as −1 (not available).
+/// merge error bound, and both are reported as −1 (not available), as is the stored energy.
 contact_report report_contact_3d(const contact_material& m, const double* slot) noexcept;
 
 }  // namespace elfric::lammps

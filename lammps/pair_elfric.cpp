@@ -48,7 +48,7 @@ namespace el = elfric::lammps;
 namespace {
 constexpr const char* kHistoryId = "NEIGH_HISTORY_ELFRIC";
 constexpr const char* kDummyId = "NEIGH_HISTORY_ELFRIC_DUMMY";
-enum report_slot { FX, STICK_LEVEL, BANDS, DISSIPATION, ERROR_BOUND, REPORT_SIZE };
+enum report_slot { FX, STICK_LEVEL, BANDS, DISSIPATION, ERROR_BOUND, STORED_ENERGY, REPORT_SIZE };
 }  // namespace
 
 PairElfric::PairElfric(LAMMPS* lmp) : Pair(lmp) {
@@ -375,7 +375,8 @@ const double* PairElfric::history_of(int i, int j) const {
   return nullptr;
 }
 
-// For compute pair/local: p1 = F_x, p2 = stick level ζ*, p3 = bands, p4 = dissipation, p5 = error bound.
+// For compute pair/local: p1 = F_x, p2 = stick level ζ*, p3 = bands, p4 = dissipation, p5 = error bound,
+// p6 = the tangential elastic energy stored (2D; −1 in 3D).
 double PairElfric::single(int i, int j, int itype, int jtype, double rsq, double, double, double& fforce) {
   fforce = 0;
   for (int k = 0; k < single_extra; k++) svector[k] = 0;
@@ -389,6 +390,7 @@ double PairElfric::single(int i, int j, int itype, int jtype, double rsq, double
   svector[BANDS] = rep.bands;
   svector[DISSIPATION] = rep.dissipation;
   svector[ERROR_BOUND] = rep.error_bound;
+  svector[STORED_ENERGY] = rep.stored_energy;
   return 0;
 }
 
