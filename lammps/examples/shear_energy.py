@@ -108,7 +108,8 @@ def interpolated(at, s):
     return at[lo] + (at[hi] - at[lo]) * (s - lo) / (hi - lo)
 
 
-def balance(a):
+def load(a):
+    """steps.txt and every snapshot of a.dir."""
     moduli = Moduli(a.E, a.nu)
     rows = read_steps(os.path.join(a.dir, "steps.txt"))
     snaps = {}
@@ -118,8 +119,13 @@ def balance(a):
     worst = max(v["mismatch"] for v in snaps.values())
     if worst > 1e-6:
         sys.exit(f"shear_energy: pair/local and property/local rows disagree: a distance is off by {worst:g}")
+    return rows, snaps
+
+
+def balance(rows, snaps, dt, steps_per_cycle, drop=""):
+    """Per cycle: (cycle, terms, D, elfric's own work), and the worst difference of the boundary
+    force from S and the virial to the one from the contacts. drop: a term left out (a control)."""
     ly = snaps[0]["ly"]
-    drop = a.drop or ""
     C = {s: (0.0 if drop == "C" else v["C"]) for s, v in snaps.items()}
 
     def image_force_times_ly(s):
@@ -131,12 +137,12 @@ def balance(a):
     # The same boundary force from each contact's geometry, at the sampled steps: checks the virial's
     # correction (T and C) wherever the contacts were dumped.
     identity = max((abs(image_force_times_ly(s) - ly * v["image_force"]) for s, v in snaps.items() if s >= 2), default=0)
-    cycle_ends = [s for s in sorted(snaps) if s % a.steps_per_cycle == 0]
+    cycle_ends = [s for s in sorted(snaps) if s % steps_per_cycle == 0]
     out = []
     for s0, s1 in zip(cycle_ends, cycle_ends[1:]):
         span = range(s0 + 1, s1 + 1)
         terms = {
-            "W": sum(rows[s][RATE] / ly * image_force_times_ly(s) for s in span) * a.dt,
+            "W": sum(rows[s][RATE] / ly * image_force_times_ly(s) for s in span) * dt,
             "J": sum(rows[s][JUMP] for s in span),
             "K": rows[s1][KE] - rows[s0][KE],
             "Krot": rows[s1][KROT] - rows[s0][KROT],
@@ -145,8 +151,13 @@ def balance(a):
         }
         used = {k: (0.0 if k == drop else v) for k, v in terms.items()}
         d = used["W"] + used["J"] - used["K"] - used["Krot"] - used["En"] - used["Et"]
-        out.append((s1 // a.steps_per_cycle, terms, d, rows[s1][OWN] - rows[s0][OWN]))
+        out.append((s1 // steps_per_cycle, terms, d, rows[s1][OWN] - rows[s0][OWN]))
     return out, identity
+
+
+def misses(cycles, tol):
+    """The cycles whose balance misses elfric's own work by more than tol (relative)."""
+    return [c for c, _, d, own in cycles if not abs(d - own) <= tol * abs(own)]
 
 
 def main():
@@ -161,27 +172,28 @@ def main():
     ap.add_argument("--check", type=float, default=None)
     ap.add_argument("--drop", choices=["W", "J", "K", "Krot", "En", "Et", "virial", "torque", "C"])
     a = ap.parse_args()
-    cycles, identity = balance(a)
+    rows, snaps = load(a)
+    cycles, identity = balance(rows, snaps, a.dt, a.steps_per_cycle, a.drop or "")
     elfric = a.model == "elfric"
     if a.table:
-        print("| cycle | W | J | ΔK | ΔK_rot | ΔE_n | ΔE_t | D (balance) | elfric's own work |")
-        print("| ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |")
+        own_head = (" elfric's own work |", " ---: |") if elfric else ("", "")
+        print("| cycle | W | J | ΔK | ΔK_rot | ΔE_n | ΔE_t | D (balance) |" + own_head[0])
+        print("| ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |" + own_head[1])
     else:
         print(f"boundary force from S, W_xy, T, C against the contacts' own: worst difference {identity:.2e} N m")
-    failed = []
     for c, t, d, own in cycles:
         own_text = f"{own:.6g}" if elfric else "-"
         if a.table:
+            own_cell = f" {own_text} |" if elfric else ""
             print(f"| {c} | {t['W']:.4g} | {t['J']:.3g} | {t['K']:.4g} | {t['Krot']:.4g} | {t['En']:.5g} | {t['Et']:.4g} "
-                  f"| {d:.5g} | {own_text} |")
+                  f"| {d:.5g} |{own_cell}")
         else:
             rel = f" (D - own)/own {(d - own) / own:.2e}" if elfric and own != 0 else ""
             print(f"cycle {c}: " + " ".join(f"{k} {v:.6g}" for k, v in t.items()) + f" D {d:.6g} own {own_text}{rel}")
-        if a.check is not None and not abs(d - own) <= a.check * abs(own):
-            failed.append(c)
     if a.check is not None:
         if not elfric:
             sys.exit("shear_energy: --check needs elfric's own friction work")
+        failed = misses(cycles, a.check)
         if failed:
             sys.exit(f"shear_energy: the balance misses elfric's friction work by more than {a.check:g} in cycles {failed}")
         print(f"every cycle within {a.check:g}")

@@ -1,7 +1,8 @@
 # SPDX-License-Identifier: MIT
 # elfric-lammps (issue 14): the oblique impact against elfric's scene (2D, and 3D with the plane of
 # impact turned), Chung & Ooi's two-sphere tests against `elfric chung-ooi` (issue 16), 2 MPI ranks
-# against 1 (with its negative control) and write_restart/read_restart in 2D and 3D, the refusals: Release build only
+# against 1 (with its negative control), write_restart/read_restart in 2D and 3D, shear.in's energy
+# balance against elfric's friction work, the refusals: Release build only
 # (elfric-lammps is not built with sanitizers). The elfric side (contact_model) in every build.
 add_executable(elfric_lammps_contact_tests test_contact_model.cpp)
 target_link_libraries(elfric_lammps_contact_tests PRIVATE elfric_lammps_contact elfric::elfric Catch2::Catch2WithMain)
@@ -40,6 +41,13 @@ if(Python3_FOUND AND ELFRIC_MPIRUN)
            COMMAND ${Python3_EXECUTABLE} ${check} mpi $<TARGET_FILE:elfric_lammps> ${impact_input} ${ELFRIC_MPIRUN})
   add_test(NAME lammps.mpi_two_ranks_3d
            COMMAND ${Python3_EXECUTABLE} ${check} mpi $<TARGET_FILE:elfric_lammps> ${impact_3d_input} ${ELFRIC_MPIRUN} ${turned})
+endif()
+if(Python3_FOUND)
+  # shear.in's energy balance (boundary work, remap jumps, kinetic and stored energy) against
+  # elfric's own friction work per cycle, and its negative controls
+  add_test(NAME lammps.shear_energy
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/shear_energy_check.py $<TARGET_FILE:elfric_lammps>
+                   ${PROJECT_SOURCE_DIR}/lammps/examples)
 endif()
 add_test(NAME lammps.refusals
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/refuses.sh $<TARGET_FILE:elfric_lammps>)

@@ -105,6 +105,11 @@ TEST_CASE("steps equal the engine") {
     const auto rep = el::report_contact(m, R, s.data());
     CHECK(rep.dissipation == Approx(work).epsilon(1e-12));
     CHECK(rep.bands <= capacity);
+    // p6: the tangential energy stored is the engine's own on the same (bitwise equal) state.
+    const double stored = capacity == 4 ? engine.stored_energy(st4) : capacity == 16 ? engine.stored_energy(st16)
+                                                                                    : engine.stored_energy(st64);
+    CHECK(rep.stored_energy == stored);
+    CHECK(rep.stored_energy > 0);
     // The merges' bound covers what the fixed memory lost against the exact engine.
     CHECK(std::abs(rep.tangential_force - exact.tangential_force) <= rep.error_bound + 1e-12 * F * engine.normal_force(exact));
   }
@@ -308,6 +313,7 @@ TEST_CASE("3D copied bytes, zero step, report") {
     }
   }
   const auto before = el::report_contact_3d(m, whole.data());
+  CHECK(before.stored_energy == -1);  // not available in 3D
   // A zero step (a setup force call) does no work and keeps the force.
   const auto same = step_3d(m, whole, path.back().zeta, n, none, none);
   CHECK(same.dissipation == 0);
