@@ -3,7 +3,7 @@
 # The friction energy per cycle of shear.in (n = 48) for elfric and LAMMPS's mindlin and
 # mindlin_rescale/force, from the energy balance measured inside LAMMPS (shear_energy.in, read by
 # shear_energy.py): one markdown table per model. Usage: shear_energy.sh ELFRIC_LAMMPS [CYCLES] [DIR]
-# (DIR keeps the per-step sums and the contacts every 20 steps, about 0.8 GB for 8 cycles).
+# (DIR keeps the per-step sums and the contacts every 20 steps, about 0.5 GB per model for 8 cycles).
 set -euo pipefail
 lmp=$(realpath "$1")
 cycles=${2:-8}
