@@ -176,9 +176,9 @@ contact_force step_contact(const contact_material& m, double relative_radius, do
 contact_report report_contact(const contact_material& m, double relative_radius, const double* slot) noexcept {
   return with_capacity<scalar_slot>(m.capacity, [&]<class State>(std::type_identity<State>) {
     const State& st = state_in<State>(slot);
-    const auto zone = engine(m, relative_radius).slip(st);
-    return contact_report{st.tangential_force, zone.stick_level, static_cast<double>(st.bands.size()),
-                          st.dissipation, st.error_bound};
+    const auto law = engine(m, relative_radius);
+    return contact_report{st.tangential_force, law.slip(st).stick_level, static_cast<double>(st.bands.size()),
+                          st.dissipation, st.error_bound, law.stored_energy(st)};
   });
 }
 
@@ -225,7 +225,7 @@ contact_force_3d step_framed(const contact_material& m, double relative_radius, 
 template <class Slot>
 contact_report report_framed(const Slot& c) noexcept {
   const auto& st = c.memory;
-  return contact_report{norm(st.tangential_force), -1, static_cast<double>(st.bands.size()), st.dissipation, -1};
+  return contact_report{norm(st.tangential_force), -1, static_cast<double>(st.bands.size()), st.dissipation, -1, -1};
 }
 }  // namespace
 
@@ -496,9 +496,9 @@ contact_report report_exact(const contact_material& m, double relative_radius, c
                             double handle) {
   if (store.dimension() != 2) throw std::invalid_argument("exact memory: a 2D report on a 3D store");
   const dynamic_state& st = store.pool().flat[handle];
-  const auto zone = engine(m, relative_radius).slip(st);
-  return contact_report{st.tangential_force, zone.stick_level, static_cast<double>(st.bands.size()), st.dissipation,
-                        st.error_bound};
+  const auto law = engine(m, relative_radius);
+  return contact_report{st.tangential_force, law.slip(st).stick_level, static_cast<double>(st.bands.size()),
+                        st.dissipation, st.error_bound, law.stored_energy(st)};
 }
 
 contact_force_3d step_exact_3d(const contact_material& m, double relative_radius, exact_store& store, double handle,
