@@ -23,10 +23,11 @@ extern "C" {
 #define ELFRIC_API
 #endif
 
-/* The layout of a state block; elfric_state_check refuses blocks of another version. */
-#define ELFRIC_STATE_LAYOUT_VERSION 2
-/* The layout of a two-component (vector) state block, versioned on its own. */
-#define ELFRIC_VECTOR_STATE_LAYOUT_VERSION 1
+/* The layout of a state block; elfric_state_check refuses blocks of another version.
+   3: the band count before the bands, the dissipation after them (issue 15). */
+#define ELFRIC_STATE_LAYOUT_VERSION 3
+/* The layout of a two-component (vector) state block, versioned on its own (2: as 3 above). */
+#define ELFRIC_VECTOR_STATE_LAYOUT_VERSION 2
 
 typedef enum elfric_status {
   ELFRIC_OK = 0,

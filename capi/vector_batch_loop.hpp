@@ -34,7 +34,8 @@ void vector_step_batch_loop(const Engine& engine, std::size_t n, const vector_ba
   const strided<const double> zeta = a.zeta.view(), xi_x = a.xi_x.view(), xi_y = a.xi_y.view();
   const batch_prefetch ahead{};
   for (std::size_t i = 0; i < n; ++i) {
-    if (i + ahead.state_distance < n) detail::prefetch_lines(&states[i + ahead.state_distance], sizeof(State));
+    if (i + ahead.state_distance < n)
+      detail::prefetch_lines(&states[i + ahead.state_distance], detail::state_head_bytes<State>);
     if (i + ahead.band_distance < n) detail::prefetch_top_bands(states[i + ahead.band_distance]);
     State& st = states[i];
     try {

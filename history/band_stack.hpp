@@ -24,7 +24,9 @@ struct band {
 
 /// Fixed-capacity storage of N bands of type Band (`band`, or `vector_band` for two tangential
 /// components): trivially copyable, no allocation; a host keeps one per contact in its own
-/// arrays, restart files or MPI buffers. sizeof = sizeof(Band)·N + 8 bytes.
+/// arrays, restart files or MPI buffers. sizeof = sizeof(Band)·N + 8 bytes. The count comes
+/// first: every step reads it, and a state puts it in its first cache line with the scalars
+/// (contact_state.hpp), where at the end of the array it cost a line of its own.
 template <class Band, std::size_t N>
 class fixed_stack {
   static_assert(N >= 2, "a band stack needs room for at least two bands");
@@ -48,8 +50,8 @@ class fixed_stack {
   }
 
  private:
-  std::array<Band, N> bands_{};
   std::uint64_t size_ = 0;
+  std::array<Band, N> bands_{};
 };
 
 /// Unbounded storage for exact analysis of arbitrarily long paths (never merges).

@@ -22,13 +22,16 @@ struct step_result {
 
 /// Caller-owned state of one contact. Storage is fixed_bands<N> (trivially copyable) or
 /// dynamic_bands (exact for any path length). A new state is virgin: λ = 0, ξ = 0, no memory.
+/// Layout: what every step reads or writes comes first, 7 doubles and then the storage, so
+/// that with fixed storage the band count completes the first cache line and the bands
+/// start at the second; the dissipation, touched only when it is tracked, comes last.
+/// (Changing the order changes the bytes a host stores: capi/elfric.h's layout versions.)
 template <class Storage>
 struct contact_state {
   double lambda = 0;           ///< the law's load parameter: ζ, or the half-width for 2D laws
   double xi = 0;               ///< rigid tangential displacement (laws with a finite approach)
   double tangential_force = 0; ///< F_x (per unit length for 2D laws), cached after each step
   double error_bound = 0;      ///< bound on the present |F_x − F_x,exact| from merging (<= 2 f F_z)
-  double dissipation = 0;      ///< cumulative frictional dissipation (when tracked)
   /// λ − (top band's level), kept exactly: a slip front ξ/(fκ) below λ is resolved to
   /// its own precision, not to an ulp of λ (micro-slip, Mindlin's small-amplitude limit).
   double top_width = 0;
@@ -37,6 +40,7 @@ struct contact_state {
   /// (ξ units): a spring overwritten by more than this is exact again.
   double slip_error = 0;
   Storage bands{};
+  double dissipation = 0;      ///< cumulative frictional dissipation (when tracked)
 };
 
 template <std::size_t N = 16>

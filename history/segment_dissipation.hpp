@@ -4,9 +4,13 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <string_view>
 #include <utility>
 
+#include <fmt/format.h>
+
 #include <elfric/history/tangential_parameters.hpp>
+#include <elfric/laws/errors.hpp>
 #include <elfric/laws/law_access.hpp>
 
 namespace elfric::detail {
@@ -138,6 +142,19 @@ double segment_dissipation(const tangential_parameters<Law>& p, const contact_st
     upper = b.level;
   }
   return total;
+}
+
+/// Adds a step's work to a state's dissipation (scalar or two-component); throws
+/// model_error, leaving the state alone, when the sum overflows. The work of every spring is
+/// >= 0; rounding of the moments (a flat punch's are 0 − 0) is not, hence the max. Called
+/// only when dissipation is tracked: untracked, the state's dissipation (its last, cold
+/// cache line) is not touched.
+template <class State>
+void add_dissipation(State& st, double work, std::string_view law_name, double lambda1) {
+  work = std::max(0.0, work);
+  if (!std::isfinite(st.dissipation + work))
+    throw model_error(fmt::format("{}: the dissipation of the step to lambda = {} overflows", law_name, lambda1));
+  st.dissipation += work;
 }
 
 }  // namespace elfric::detail

@@ -5,8 +5,7 @@
 #include <cmath>
 #include <cstddef>
 #include <limits>
-
-#include <fmt/format.h>
+#include <string_view>
 
 #include <elfric/history/band_merging.hpp>
 #include <elfric/history/contact_state.hpp>
@@ -33,9 +32,11 @@ void absorb_unresolved_top(const tangential_parameters<Law>& p, contact_state<S>
   below.merge_error += top.merge_error;
 }
 
-/// Pushes the top band [level, level + width) above the (finalised) current top.
+/// Pushes the top band [level, level + width) above the (finalised) current top. Inlined
+/// into its two callers on the hot path (a slip, new material): the call and its spills
+/// cost as much as its common case.
 template <NormalLaw Law, class S>
-void push_top(const tangential_parameters<Law>& p, contact_state<S>& st, double level, double weight, double width,
+[[gnu::always_inline]] inline void push_top(const tangential_parameters<Law>& p, contact_state<S>& st, double level, double weight, double width,
               double span) noexcept {
   auto& bands = st.bands;
   if (level <= bands.back().level) {  // the top band is narrower than the spacing of doubles there
@@ -88,9 +89,10 @@ void add_band(const tangential_parameters<Law>& p, contact_state<S>& st, double 
   push_top(p, st, st.lambda, weight, width, span_new);
 }
 
-/// Drops the memory above λ1 (< λ); returns what it carried, κ ∫_{λ1}^{λ} w.
+/// Drops the memory above λ1 (< λ); returns what it carried, κ ∫_{λ1}^{λ} w. Inlined into
+/// step_segment, its one caller (as overwrite_top): g++ otherwise keeps one of them out of line.
 template <NormalLaw Law, class S>
-double cut_memory(const tangential_parameters<Law>& p, contact_state<S>& st, double lambda1) noexcept {
+[[gnu::always_inline]] inline double cut_memory(const tangential_parameters<Law>& p, contact_state<S>& st, double lambda1) noexcept {
   auto& bands = st.bands;
   if (bands.back().level < lambda1) {  // within the top band: its width shrinks by the fall
     const double fall = st.lambda - lambda1;
@@ -120,7 +122,7 @@ inline constexpr double walk_rounding = 64 * std::numeric_limits<double>::epsilo
 /// Rewrites the top of the memory with w = s·f until the slip |rest| is taken up; returns
 /// the part left over when the whole contact slides (gross slip), else 0.
 template <NormalLaw Law, class S>
-double overwrite_top(const tangential_parameters<Law>& p, contact_state<S>& st, double rest) noexcept {
+[[gnu::always_inline]] inline double overwrite_top(const tangential_parameters<Law>& p, contact_state<S>& st, double rest) noexcept {
   auto& bands = st.bands;
   const double s = rest > 0 ? 1.0 : -1.0;
   // above, above_span: width and force span popped so far
@@ -168,6 +170,36 @@ double in_contact_part(const contact_state<S>& st, double zeta1, double dxi) noe
   return dxi * (zeta1 / (zeta1 - st.lambda));
 }
 
+// The rare outcomes of a step, out of line: the common step's code stays compact.
+
+[[noreturn, gnu::noinline, gnu::cold]] inline void refuse_segment(std::string_view law_name, double lambda1) {
+  throw invalid_parameter(law_name, "lambda", lambda1, "a load parameter with a finite force and slip");
+}
+
+/// λ1 <= 0: every spring leaves, and with the memory any merge error is gone.
+template <class S>
+[[gnu::noinline]] step_result separate(contact_state<S>& st, double lambda1, double xi1) noexcept {
+  st.bands.clear();
+  st.top_width = st.top_span = st.slip_error = st.error_bound = 0;
+  st.lambda = lambda1;
+  st.xi = xi1;
+  st.tangential_force = 0;
+  return {step_regime::separated, 0};
+}
+
+/// f = 0 and a slip: nothing sticks, the memory is a zero band. Every spring slides, the
+/// exact ones too: nothing of a merge is left.
+template <NormalLaw Law, class S>
+[[gnu::noinline]] step_result slide_frictionless(const tangential_parameters<Law>& p, contact_state<S>& st,
+                                                 double rest) {
+  st.bands.clear();
+  st.bands.push_back({0, 0, 0, 0, 0});
+  st.slip_error = 0;
+  st.top_width = st.lambda;
+  st.top_span = p.law.force(st.lambda);
+  return {step_regime::gross_slip, rest};
+}
+
 /// The segment to (λ1, ξ1); dξ = ξ1 − ξ0 as the caller knows it (force control solves for
 /// dξ itself, which ξ1 − ξ0 would round to an ulp of ξ).
 template <NormalLaw Law, class S>
@@ -175,21 +207,9 @@ step_result step_segment(const tangential_parameters<Law>& p, contact_state<S>& 
                          double dxi) {
   const double lambda0 = st.bands.empty() ? 0.0 : st.lambda;
   const double span_new = lambda1 > lambda0 ? force_drop(p.law, lambda1, lambda1 - lambda0) : 0.0;
-  if (!std::isfinite(span_new) || !std::isfinite(dxi))
-    throw invalid_parameter(p.law.name(), "lambda", lambda1, "a load parameter with a finite force and slip");
-  // The work of every spring is >= 0; rounding of the moments (a flat punch's are 0 − 0) is not.
-  const double work = p.track ? std::max(0.0, segment_dissipation(p, st, lambda1, dxi)) : 0.0;
-  if (!std::isfinite(st.dissipation + work))
-    throw model_error(fmt::format("{}: the dissipation of the step to lambda = {} overflows", p.law.name(), lambda1));
-  st.dissipation += work;
-  if (!(lambda1 > 0)) {  // every spring leaves: the memory, and with it any merge error, is gone
-    st.bands.clear();
-    st.top_width = st.top_span = st.slip_error = st.error_bound = 0;
-    st.lambda = lambda1;
-    st.xi = xi1;
-    st.tangential_force = 0;
-    return {step_regime::separated, 0};
-  }
+  if (!std::isfinite(span_new) || !std::isfinite(dxi)) refuse_segment(p.law.name(), lambda1);
+  if (p.track) add_dissipation(st, segment_dissipation(p, st, lambda1, dxi), p.law.name(), lambda1);
+  if (!(lambda1 > 0)) return separate(st, lambda1, xi1);
   if (p.force_relative && st.bands.full()) make_room(p, st);  // before the step (force control: before its solve)
   double rest;  // the part of Δξ the memory must take up by slip
   if (lambda1 > lambda0) {
@@ -209,13 +229,8 @@ step_result step_segment(const tangential_parameters<Law>& p, contact_state<S>& 
   if (rest != 0 && p.f > 0) {
     const double sliding = overwrite_top(p, st, rest);
     result = {sliding > 0 ? step_regime::gross_slip : step_regime::partial_slip, std::copysign(sliding, rest)};
-  } else if (rest != 0) {  // f = 0: nothing sticks; the memory is a zero band
-    st.bands.clear();  // every spring slides, the exact ones too: nothing of a merge is left
-    st.bands.push_back({0, 0, 0, 0, 0});
-    st.slip_error = 0;
-    st.top_width = st.lambda;
-    st.top_span = p.law.force(st.lambda);
-    result = {step_regime::gross_slip, rest};
+  } else if (rest != 0) {
+    result = slide_frictionless(p, st, rest);
   }
   const band& top = st.bands.back();
   st.tangential_force = top.force_below + top.weight * st.top_span;

@@ -5,9 +5,10 @@
 // bit-identical to stepping each contact alone; what it adds is software prefetch. A host's
 // states are megabytes (fixed_state<16> is 576 B per contact) and each step touches a few
 // cache lines of a state that was last used a whole time step ago, so the step waits on memory
-// unless the lines are requested ahead: the state of contact c + state_distance (its first and
-// last line: the scalars and, for fixed storage, the band count) and the top two bands of
-// contact c + band_distance (their address needs the count, which stage one brought in).
+// unless the lines are requested ahead: the head of the state of contact c + state_distance
+// (the scalars and the band count: contact_state.hpp puts them in its first 64 bytes) and the
+// top two bands of contact c + band_distance (their address needs the count, which stage one
+// brought in).
 #pragma once
 #include <concepts>
 #include <cstddef>
@@ -46,11 +47,17 @@ struct batch_outputs {
 
 /// Prefetch distances in contacts: the issue-15 prototype's values, not yet re-measured on this code.
 struct batch_prefetch {
-  std::size_t state_distance = 16;  ///< stage one: the state's first and last cache line
+  std::size_t state_distance = 16;  ///< stage one: the state's head (state_head_bytes)
   std::size_t band_distance = 8;    ///< stage two: the top two bands (address read from the state)
 };
 
 namespace detail {
+
+/// The bytes at the front of a state that a step reads first: the 7 scalars and, for fixed
+/// storage, the band count (64 bytes, two lines unless the state is line-aligned); a
+/// dynamic stack's vector reaches beyond them, and its state is small: all of it.
+template <class State>
+inline constexpr std::size_t state_head_bytes = std::is_trivially_copyable_v<State> ? 64 : sizeof(State);
 
 inline void prefetch_lines(const void* first, std::size_t bytes) noexcept {
   const auto* p = static_cast<const unsigned char*>(first);
@@ -84,7 +91,8 @@ void step_batch(const Engine& engine, std::size_t count, strided<State> states, 
                 strided<const double> xi, const batch_outputs& out, batch_prefetch ahead = {})
     noexcept(noexcept(engine.step(states[0], 0.0, 0.0))) {
   for (std::size_t c = 0; c < count; ++c) {
-    if (c + ahead.state_distance < count) detail::prefetch_lines(&states[c + ahead.state_distance], sizeof(State));
+    if (c + ahead.state_distance < count)
+      detail::prefetch_lines(&states[c + ahead.state_distance], detail::state_head_bytes<State>);
     if (c + ahead.band_distance < count) detail::prefetch_top_bands(states[c + ahead.band_distance]);
     State& st = states[c];
     const step_result r = engine.step(st, zeta[c], xi[c]);

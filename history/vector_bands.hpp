@@ -28,16 +28,18 @@ using dynamic_vector_bands = dynamic_stack<vector_band>;
 
 /// Caller-owned state of one contact with two tangential components. A new state is
 /// virgin: λ = 0, ξ = 0, no memory. The fields mirror the scalar contact_state (no merge
-/// error bound: the scalar bound's argument does not carry over to rotating slip).
+/// error bound: the scalar bound's argument does not carry over to rotating slip). Laid out
+/// as the scalar state: 7 doubles, the storage (its count completes the first cache line),
+/// the dissipation last.
 template <class Storage>
 struct vector_contact_state {
   double lambda = 0;          ///< ζ
   vec2 xi{};                  ///< rigid tangential displacement
   vec2 tangential_force{};    ///< F, cached after each step
-  double dissipation = 0;     ///< cumulative frictional dissipation (docs/vector.md, "the fast engine")
   double top_width = 0;       ///< λ − (top band's level), kept exactly, as in the scalar state
   double top_span = 0;        ///< F_z(λ) − F_z(top band's level)
   Storage bands{};
+  double dissipation = 0;     ///< cumulative frictional dissipation (docs/vector.md, "the fast engine")
 };
 
 template <std::size_t N = 16>

@@ -323,10 +323,7 @@ class vector_tangential_law {
     const double span_new = lambda1 > lambda0 ? force_drop(law, lambda1, lambda1 - lambda0) : 0.0;
     if (!std::isfinite(span_new) || !std::isfinite(dxi.x) || !std::isfinite(dxi.y))
       throw invalid_parameter(law.name(), "lambda", lambda1, "a load parameter with a finite force and slip");
-    const double work = scalar_.parameters().track ? std::max(0.0, dissipation(st, lambda1, dxi)) : 0.0;
-    if (!std::isfinite(st.dissipation + work))
-      throw model_error(fmt::format("{}: the dissipation of the step to lambda = {} overflows", law.name(), lambda1));
-    st.dissipation += work;
+    if (scalar_.parameters().track) detail::add_dissipation(st, dissipation(st, lambda1, dxi), law.name(), lambda1);
     if (!(lambda1 > 0)) {  // every spring leaves: the memory is gone
       st.bands.clear();
       st.top_width = st.top_span = 0;

@@ -151,9 +151,10 @@ contact_force step_contact(const contact_material& m, double relative_radius, do
   return with_capacity<scalar_slot>(m.capacity, [&]<class State>(std::type_identity<State>) {
     State& st = state_in<State>(slot);
     const auto law = engine(m, relative_radius);
-    const double before = st.dissipation;
+    // untracked, the dissipation (the state's last, cold cache line) stays unread: it is 0
+    const double before = m.track_dissipation ? st.dissipation : 0.0;
     law.step(st, zeta, st.xi + xi_increment);
-    return contact_force{law.normal_force(st), st.tangential_force, st.dissipation - before};
+    return contact_force{law.normal_force(st), st.tangential_force, m.track_dissipation ? st.dissipation - before : 0.0};
   });
 }
 
@@ -201,13 +202,13 @@ contact_force_3d step_contact_3d(const contact_material& m, double relative_radi
     else tilt_memory(c.memory, from, to);
     c.t1 = to.t1, c.n = to.n;
     const auto law = vector_engine(m, relative_radius);
-    const double before = c.memory.dissipation;
+    const double before = m.track_dissipation ? c.memory.dissipation : 0.0;  // as in step_contact
     law.step(c.memory, zeta, c.memory.xi + vec2{dot3(slip, to.t1), dot3(slip, to.t2)});
     const vec2 f = c.memory.tangential_force;
     return contact_force_3d{law.normal_force(c.memory),
                             {-(f.x * to.t1[0] + f.y * to.t2[0]), -(f.x * to.t1[1] + f.y * to.t2[1]),
                              -(f.x * to.t1[2] + f.y * to.t2[2])},
-                            c.memory.dissipation - before};
+                            m.track_dissipation ? c.memory.dissipation - before : 0.0};
   });
 }
 

@@ -29,8 +29,10 @@ class hertz_law {
   [[nodiscard]] double effective_modulus() const noexcept { return modulus_; }
   [[nodiscard]] double radius() const noexcept { return radius_; }
 
+  // always_inline: the history engine's step calls force and force_drop once or twice each;
+  // out of line they cost a call, the spills around it and no scheduling across it.
   template <class T>
-  [[nodiscard]] T force(T zeta) const noexcept {
+  [[nodiscard, gnu::always_inline]] T force(T zeta) const noexcept {
     using std::sqrt;
     if (!(zeta > 0)) return T(0);
     return T(force_coef_) * (zeta * sqrt(zeta));
@@ -65,7 +67,7 @@ class hertz_law {
     return force_coef_ * ((z1 - z2) * ((z1 + s1 * s2 + z2) / (s1 + s2)));
   }
   /// F(ζ) − F(ζ − w) with the width w exact: the same positive sum, Δ = w.
-  [[nodiscard]] double force_drop(double zeta, double width) const noexcept {
+  [[nodiscard, gnu::always_inline]] double force_drop(double zeta, double width) const noexcept {
     if (!(width > 0) || !(zeta > 0)) return 0.0;
     if (!(width < zeta)) return force(zeta) - force(zeta - width);
     const double z2 = zeta - width, s1 = std::sqrt(zeta), s2 = std::sqrt(z2);

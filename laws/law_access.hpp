@@ -56,21 +56,32 @@ double curvature(const L& law, double lambda) noexcept {
   }
 }
 
+namespace detail {
+/// force_drop for a law without a closed form: the stiffness integrated over the width
+/// (out of line: the quadrature would bloat every call site of the always-inlined dispatch).
+template <NormalLaw L>
+[[gnu::noinline]] double integrated_force_drop(const L& law, double lambda, double width) noexcept {
+  if (!(width > 0)) return 0.0;
+  if (!(lambda > 0)) return 0.0;
+  if (width > 0.25 * lambda) return law.force(lambda) - law.force(lambda - width);
+  return width * boost::math::quadrature::gauss<double, 10>::integrate(
+                     [&](double t) { return law.stiffness(lambda - width * t); }, 0.0, 1.0);
+}
+}  // namespace detail
+
 /// F_z(λ) − F_z(λ − w) for a width w known exactly (a slip front's depth below λ): no
 /// rounding of λ − w enters. The law's closed form; else its force_difference (which sees
 /// λ − w rounded, i.e. an error of ulp(λ)·F'); else the stiffness integrated over the width.
+/// Always inlined: the engine's step evaluates it once or twice, and a call to this
+/// dispatch (which g++ left out of line) cost about as much as Hertz's closed form.
 template <NormalLaw L>
-double force_drop(const L& law, double lambda, double width) noexcept {
+[[gnu::always_inline]] inline double force_drop(const L& law, double lambda, double width) noexcept {
   if constexpr (requires { { law.force_drop(lambda, width) } noexcept; }) {
     return law.force_drop(lambda, width);
   } else if constexpr (requires { { law.force_difference(lambda, lambda) } noexcept; }) {
     return law.force_difference(lambda, lambda - width);
   } else {
-    if (!(width > 0)) return 0.0;
-    if (!(lambda > 0)) return 0.0;
-    if (width > 0.25 * lambda) return law.force(lambda) - law.force(lambda - width);
-    return width * boost::math::quadrature::gauss<double, 10>::integrate(
-                       [&](double t) { return law.stiffness(lambda - width * t); }, 0.0, 1.0);
+    return detail::integrated_force_drop(law, lambda, width);
   }
 }
 
