@@ -1,10 +1,11 @@
 // SPDX-License-Identifier: MIT
-// The elfric side of the LAMMPS pair style: Hertz + the history engines (2D scalar; 3D two-component, with its contact frame) on states kept in LAMMPS's per-contact storage.
+// The elfric side of the LAMMPS pair style: the normal laws (Hertz, Winkler) + the history engines (2D scalar; 3D two-component, with its contact frame) on states kept in LAMMPS's per-contact storage.
 #include "contact_model.hpp"
 
 #include <cmath>
 #include <new>
 #include <stdexcept>
+#include <string_view>
 #include <type_traits>
 #include <vector>
 
@@ -14,6 +15,7 @@
 #include <elfric/history/vector_frame.hpp>
 #include <elfric/history/vector_tangential_law.hpp>
 #include <elfric/laws/hertz.hpp>
+#include <elfric/laws/winkler.hpp>
 #include <elfric/models/material.hpp>
 #include <elfric/models/restitution.hpp>
 
@@ -65,18 +67,56 @@ const State& state_in(const double* slot) noexcept {
   return state_in<State>(const_cast<double*>(slot));
 }
 
-tangential_law<hertz_law> engine(const contact_material& m, double relative_radius) {
-  return tangential_law<hertz_law>(hertz_law(m.effective_modulus, relative_radius), m.friction, m.kappa,
-                                   history_options{.merge_tolerance = 0,
-                                                   .track_dissipation = m.track_dissipation,
-                                                   .full_stack_merge = m.force_relative_merge ? merge_rule::force_relative
-                                                                                              : merge_rule::least_bound});
+/// Calls run(law) with the pair's normal law on the gap r²/(2R): chosen once per contact step by
+/// a switch, so every engine below is a template instantiation per law (no virtual call per band).
+template <class Run>
+decltype(auto) with_law(const contact_material& m, double relative_radius, Run&& run) {
+  switch (m.law) {
+    case normal_law::winkler:
+      return run(winkler_law(local_profile::paraboloid("winkler", relative_radius), m.normal_stiffness,
+                             m.tangential_stiffness));
+    case normal_law::hertz: break;
+  }
+  return run(hertz_law(m.effective_modulus, relative_radius));
 }
 
-vector_tangential_law<hertz_law> vector_engine(const contact_material& m, double relative_radius) {
-  static_assert(two_component_law<hertz_law>);
-  return vector_tangential_law<hertz_law>(hertz_law(m.effective_modulus, relative_radius), m.friction, m.kappa,
-                                          m.track_dissipation);
+/// The scalar engine of the pair on the normal law `law`.
+template <class Law>
+tangential_law<Law> engine(const contact_material& m, Law law) {
+  return tangential_law<Law>(std::move(law), m.friction, m.kappa,
+                             history_options{.merge_tolerance = 0,
+                                             .track_dissipation = m.track_dissipation,
+                                             .full_stack_merge = m.force_relative_merge ? merge_rule::force_relative
+                                                                                        : merge_rule::least_bound});
+}
+
+/// Calls run(engine) with the scalar engine of the pair's law.
+template <class Run>
+decltype(auto) with_engine(const contact_material& m, double relative_radius, Run&& run) {
+  return with_law(m, relative_radius, [&](auto law) { return run(engine(m, std::move(law))); });
+}
+
+/// Calls run(engine) with the two-component engine of the pair's law.
+template <class Run>
+decltype(auto) with_vector_engine(const contact_material& m, double relative_radius, Run&& run) {
+  return with_law(m, relative_radius, [&]<class Law>(Law law) {
+    static_assert(two_component_law<Law>);
+    return run(vector_tangential_law<Law>(std::move(law), m.friction, m.kappa, m.track_dissipation));
+  });
+}
+
+/// One 2D step of any scalar state: F_z, F_x and the step's friction work.
+template <class Engine, class State>
+contact_force step_state(const Engine& law, State& st, double zeta, double xi_increment) noexcept {
+  const double before = st.dissipation;
+  law.step(st, zeta, st.xi + xi_increment);
+  return contact_force{law.normal_force(st), st.tangential_force, st.dissipation - before};
+}
+
+template <class Engine, class State>
+contact_report report_state(const Engine& law, const State& st) noexcept {
+  return contact_report{st.tangential_force, law.slip(st).stick_level, static_cast<double>(st.bands.size()),
+                        st.dissipation, st.error_bound, law.stored_energy(st)};
 }
 
 using detail::cross3, detail::dot3;
@@ -108,16 +148,22 @@ vec3 vec3_of(const double* p) noexcept { return {p[0], p[1], p[2]}; }
 
 }  // namespace
 
+namespace {
+void require_friction_and_capacity(double friction, int capacity) {
+  if (!(friction >= 0) || !std::isfinite(friction))
+    throw std::invalid_argument(fmt::format("friction = {} must be finite and >= 0", friction));
+  state_doubles(capacity);  // validates the capacity
+}
+}  // namespace
+
 contact_material make_material(double young_modulus, double poisson_ratio, double friction, double kappa,
                                int capacity, bool track_dissipation, bool against_plane) {
   try {
     const material body(young_modulus, poisson_ratio);
     const auto pair = against_plane ? contact_pair::rigid(body) : contact_pair::equal(body);
-    if (!(friction >= 0) || !std::isfinite(friction))
-      throw std::invalid_argument(fmt::format("friction = {} must be finite and >= 0", friction));
+    require_friction_and_capacity(friction, capacity);
     if (kappa != 0 && !(kappa > 0 && std::isfinite(kappa)))
       throw std::invalid_argument(fmt::format("kappa = {} must be finite and > 0", kappa));
-    state_doubles(capacity);  // validates the capacity
     return {pair.effective_modulus(), friction, kappa > 0 ? kappa : pair.compliance_ratio(), capacity,
             track_dissipation};
   } catch (const std::invalid_argument&) {
@@ -127,7 +173,64 @@ contact_material make_material(double young_modulus, double poisson_ratio, doubl
   }
 }
 
+namespace {
+/// Why pair_style elfric takes none of the registry's other laws (docs/lammps.md, "Normal laws"):
+/// the contact of two spheres is fixed by their radii, the gap r²/(2R).
+struct refused_law {
+  std::string_view name, why;
+};
+constexpr refused_law refused_laws[] = {
+    {"power", "its profile c*r^n is a body of its own, not the gap r^2/(2R) of two spheres of the radii LAMMPS "
+              "gives (n = 2, c = 1/(2R) is hertz); per-pair c, n would give every contact of the type pair the same "
+              "tip whatever the particles' sizes"},
+    {"cone", "a cone r*tan(theta) is not the gap of two spheres (their gap is the paraboloid r^2/(2R))"},
+    {"flat-punch", "a flat punch of radius a is not the gap of two spheres (their gap is the paraboloid r^2/(2R))"},
+    {"rounded-punch", "a punch with a flat of radius b is not the gap of two spheres (their gap is the paraboloid r^2/(2R))"},
+    {"rounded-punch-2d", "it is a plane-strain line contact per unit length whose load parameter is the half-width "
+                         "(no finite approach); LAMMPS's discs touch as spheres"},
+    {"cylinder", "it is a plane-strain line contact per unit length whose load parameter is the half-width "
+                 "(no finite approach); LAMMPS's discs touch as spheres (use hertz)"},
+    {"half-plane", "it is a plane-strain line contact per unit length whose load parameter is the half-width "
+                   "(no finite approach); LAMMPS's discs touch as spheres"},
+    {"brush", "it is a strip of springs per unit length (2D); for spheres on a bed of springs use winkler"},
+    {"tabulated", "its F_z(zeta) is sampled for one geometry and does not scale with the radii of the pair's particles"},
+};
+}  // namespace
+
+normal_law parse_law(const std::string& word) {
+  if (word == "hertz") return normal_law::hertz;
+  if (word == "winkler") return normal_law::winkler;
+  for (const auto& r : refused_laws)
+    if (word == r.name)
+      throw std::invalid_argument(fmt::format("law {} is refused: {}", word, r.why));
+  throw std::invalid_argument(fmt::format("law = '{}' is not a normal law of pair_style elfric (hertz or winkler)", word));
+}
+
+contact_material make_winkler_material(double normal_stiffness, double tangential_stiffness, double friction,
+                                       double kappa, int capacity, bool track_dissipation) {
+  if (kappa != 0)
+    throw std::invalid_argument(fmt::format("kappa = {}: law winkler takes kappa = kz/kx from its stiffnesses", kappa));
+  if (!(normal_stiffness > 0) || !std::isfinite(normal_stiffness))
+    throw std::invalid_argument(fmt::format("winkler: kz = {} must be finite and > 0", normal_stiffness));
+  if (!(tangential_stiffness > 0) || !std::isfinite(tangential_stiffness))
+    throw std::invalid_argument(fmt::format("winkler: kx = {} must be finite and > 0", tangential_stiffness));
+  require_friction_and_capacity(friction, capacity);
+  // κ as the registry's winkler law has it (k_z/k_x: the reduction is exact spring by spring).
+  const double kappa_law =
+      winkler_law(local_profile::paraboloid("winkler", 1), normal_stiffness, tangential_stiffness).compliance_ratio();
+  contact_material m{0, friction, kappa_law, capacity, track_dissipation};
+  m.law = normal_law::winkler;
+  m.normal_stiffness = normal_stiffness, m.tangential_stiffness = tangential_stiffness;
+  return m;
+}
+
 void set_restitution(contact_material& m, double restitution, bool clip_tension) {
+  // Tsuji's ζ^{1/4} and α(e) are derived for Hertz's ζ^{3/2} (models/restitution.hpp).
+  if (m.law != normal_law::hertz && (restitution != 1 || clip_tension))
+    throw std::invalid_argument(fmt::format(
+        "restitution e = {}{}: Tsuji's damping and its e(alpha) are derived for hertz; law winkler has no damping "
+        "(give restitution 1, tension allow)",
+        restitution, clip_tension ? ", tension clip" : ""));
   try {
     const tsuji_damping d = tsuji_damping_for(restitution, clip_tension);
     m.restitution = restitution, m.damping_alpha = d.alpha, m.clip_tension = clip_tension;
@@ -162,23 +265,33 @@ void reset_state(const contact_material& m, double* slot) {
   with_capacity<scalar_slot>(m.capacity, [&]<class State>(std::type_identity<State>) { new (slot) State{}; });
 }
 
+namespace {
+/// step_contact for the scalar engine of the law `normal`.
+template <class Law>
+contact_force step_fixed(const contact_material& m, const Law& normal, double* slot, double zeta,
+                         double xi_increment) noexcept {
+  const auto law = engine(m, normal);
+  return with_capacity<scalar_slot>(m.capacity, [&]<class State>(std::type_identity<State>) {
+    return step_state(law, state_in<State>(slot), zeta, xi_increment);
+  });
+}
+/// The laws other than Hertz, out of line: the Hertz step below stays the code it was before
+/// laws were added (one branch more).
+[[gnu::noinline]] contact_force step_other_law(const contact_material& m, double relative_radius, double* slot,
+                                               double zeta, double xi_increment) noexcept {
+  return with_law(m, relative_radius, [&](const auto& normal) { return step_fixed(m, normal, slot, zeta, xi_increment); });
+}
+}  // namespace
+
 contact_force step_contact(const contact_material& m, double relative_radius, double* slot, double zeta,
                            double xi_increment) noexcept {
-  return with_capacity<scalar_slot>(m.capacity, [&]<class State>(std::type_identity<State>) {
-    State& st = state_in<State>(slot);
-    const auto law = engine(m, relative_radius);
-    const double before = st.dissipation;
-    law.step(st, zeta, st.xi + xi_increment);
-    return contact_force{law.normal_force(st), st.tangential_force, st.dissipation - before};
-  });
+  if (m.law != normal_law::hertz) return step_other_law(m, relative_radius, slot, zeta, xi_increment);
+  return step_fixed(m, hertz_law(m.effective_modulus, relative_radius), slot, zeta, xi_increment);
 }
 
 contact_report report_contact(const contact_material& m, double relative_radius, const double* slot) noexcept {
   return with_capacity<scalar_slot>(m.capacity, [&]<class State>(std::type_identity<State>) {
-    const State& st = state_in<State>(slot);
-    const auto law = engine(m, relative_radius);
-    return contact_report{st.tangential_force, law.slip(st).stick_level, static_cast<double>(st.bands.size()),
-                          st.dissipation, st.error_bound, law.stored_energy(st)};
+    return with_engine(m, relative_radius, [&](const auto& law) { return report_state(law, state_in<State>(slot)); });
   });
 }
 
@@ -212,11 +325,13 @@ contact_force_3d step_framed(const contact_material& m, double relative_radius, 
   if (virgin) c.memory.xi = {};  // nothing is stored: the frame is free
   else tilt_memory(c.memory, from, to);
   c.t1 = to.t1, c.n = to.n;
-  const auto law = vector_engine(m, relative_radius);
   const double before = c.memory.dissipation;
-  law.step(c.memory, zeta, c.memory.xi + vec2{dot3(slip, to.t1), dot3(slip, to.t2)});
+  const double normal = with_vector_engine(m, relative_radius, [&](const auto& law) {
+    law.step(c.memory, zeta, c.memory.xi + vec2{dot3(slip, to.t1), dot3(slip, to.t2)});
+    return law.normal_force(c.memory);
+  });
   const vec2 f = c.memory.tangential_force;
-  return contact_force_3d{law.normal_force(c.memory),
+  return contact_force_3d{normal,
                           {-(f.x * to.t1[0] + f.y * to.t2[0]), -(f.x * to.t1[1] + f.y * to.t2[1]),
                            -(f.x * to.t1[2] + f.y * to.t2[2])},
                           c.memory.dissipation - before};
@@ -486,19 +601,14 @@ contact_force step_exact(const contact_material& m, double relative_radius, exac
                          double zeta, double xi_increment, bool scratch) {
   if (store.dimension() != 2) throw std::invalid_argument("exact memory: a 2D step on a 3D store");
   dynamic_state& st = stepped(store.pool().flat, handle, scratch);
-  const auto law = engine(m, relative_radius);
-  const double before = st.dissipation;
-  law.step(st, zeta, st.xi + xi_increment);
-  return contact_force{law.normal_force(st), st.tangential_force, st.dissipation - before};
+  return with_engine(m, relative_radius, [&](const auto& law) { return step_state(law, st, zeta, xi_increment); });
 }
 
 contact_report report_exact(const contact_material& m, double relative_radius, const exact_store& store,
                             double handle) {
   if (store.dimension() != 2) throw std::invalid_argument("exact memory: a 2D report on a 3D store");
   const dynamic_state& st = store.pool().flat[handle];
-  const auto law = engine(m, relative_radius);
-  return contact_report{st.tangential_force, law.slip(st).stick_level, static_cast<double>(st.bands.size()),
-                        st.dissipation, st.error_bound, law.stored_energy(st)};
+  return with_engine(m, relative_radius, [&](const auto& law) { return report_state(law, st); });
 }
 
 contact_force_3d step_exact_3d(const contact_material& m, double relative_radius, exact_store& store, double handle,

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// The elfric side of the LAMMPS pair style: one Hertz contact with memory (2D: the scalar engine, exact; 3D: the two-component engine and its contact frame), behind an interface free of elfric and LAMMPS headers.
+// The elfric side of the LAMMPS pair style: one contact with memory (normal law Hertz or Winkler on the pair's paraboloid gap) (2D: the scalar engine, exact; 3D: the two-component engine and its contact frame), behind an interface free of elfric and LAMMPS headers.
 //
 // The pair style's translation unit includes LAMMPS's headers, which bring LAMMPS's bundled fmt 7;
 // elfric's headers bring the system's fmt 9. The two never meet in one translation unit: this
@@ -10,6 +10,12 @@
 #include <string>
 
 namespace elfric::lammps {
+
+/// The normal law of a type pair (pair_coeff's law word), both on the gap r²/(2R) of the two
+/// spheres, R = r_i r_j/(r_i + r_j) (against a plane atom, R = r): hertz, the elastic half-spaces
+/// of modulus E*; winkler, an elastic foundation of stiffnesses k_z, k_x per unit area (a thin
+/// coating: docs/lammps.md, "Normal laws").
+enum class normal_law : int { hertz = 0, winkler = 1 };
 
 /// What one type pair of `pair_style elfric` fixes: equal bodies of modulus E and Poisson's
 /// ratio ν (E* and κ follow), or one such body against a rigid plane, Coulomb's f, and the
@@ -27,7 +33,15 @@ struct contact_material {
   double damping_alpha = 0;  ///< Tsuji's α for e, from elfric's exact e(α) (models/restitution.hpp)
   bool clip_tension = false;  ///< the total normal force is max(0, F_e + F_d)
   int plane_type = 0;         ///< the host's type whose atoms are rigid planes in this pair (0: none)
+  normal_law law = normal_law::hertz;
+  double normal_stiffness = 0;      ///< winkler: k_z [force/length³] (kappa = k_z/k_x)
+  double tangential_stiffness = 0;  ///< winkler: k_x [force/length³]
 };
+
+/// pair_coeff's law word: "hertz" or "winkler". Throws std::invalid_argument naming the word:
+/// for the registry's other laws (elfric laws) with the reason pair_style elfric refuses them,
+/// otherwise as not a law.
+normal_law parse_law(const std::string& word);
 
 /// `capacity exact`: unbounded memory that never merges (2D: the scalar engine's dynamic_state;
 /// 3D: the two-component engine's dynamic_vector_state).
@@ -43,15 +57,24 @@ int parse_capacity(const std::string& word);
 contact_material make_material(double young_modulus, double poisson_ratio, double friction, double kappa,
                                int capacity, bool track_dissipation, bool against_plane = false);
 
+/// A Winkler foundation p = k_z(ζ − r²/(2R))_+ of normal and tangential stiffness per unit area
+/// k_z, k_x (F_z = πk_zRζ², κ = k_z/k_x: elfric's winkler_law with profile=paraboloid), the same
+/// k_z, k_x against a plane atom. kappa must be 0: κ is the law's own. Throws
+/// std::invalid_argument with a sentence naming the bad parameter and its value.
+contact_material make_winkler_material(double normal_stiffness, double tangential_stiffness, double friction,
+                                       double kappa, int capacity, bool track_dissipation);
+
 /// Adds Tsuji's normal damping for the restitution e of a binary Hertz impact (α solved from
 /// elfric's exact e(α); e = 1: none) and, with clip_tension, the no-pull variant of that e(α).
-/// Throws std::invalid_argument with a sentence naming e and its value.
+/// Throws std::invalid_argument with a sentence naming e and its value, and for a law other
+/// than Hertz any e < 1 or clip_tension (Tsuji's α(e) is Hertz's).
 void set_restitution(contact_material& m, double restitution, bool clip_tension);
 
 /// The total normal force on a contact of approach ζ whose elastic (Hertz) force is `elastic`:
 /// F_e + α√(M_n K)ζ^{1/4}ζ̇ (Tsuji, Tanaka & Ishida 1992, Powder Technol. 71:239), K = (4/3)E*√R,
 /// M_n the normal mass, ζ̇ the approach rate; clipped at 0 with clip_tension. The Coulomb limit
 /// of the tangential law stays f·F_e (docs/chung_ooi.md: why the damping does not enter it).
+/// Other laws have no damping (set_restitution): F_e.
 double normal_force(const contact_material& m, double relative_radius, double zeta, double elastic,
                     double normal_mass, double approach_rate) noexcept;
 
@@ -62,7 +85,7 @@ std::size_t state_doubles(int capacity);
 /// Writes a virgin state (no contact, no memory) into `slot` (state_doubles(capacity) doubles).
 void reset_state(const contact_material& m, double* slot);
 
-/// The Hertz contact of spheres of relative radius R moved along the straight segment from its
+/// The contact (m's normal law) of spheres of relative radius R moved along the straight segment from its
 /// state to approach ζ and tangential displacement ξ + Δξ. Returns F_z and the tangential force
 /// F_x (resisting ξ: the force on the body displaced by +ξ is −F_x along the tangent), and the
 /// friction work of the step (the engine's exact dissipation along the segment).

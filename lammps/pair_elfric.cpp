@@ -9,6 +9,7 @@
 //   F_n = F_z + Tsuji's damping (restitution e < 1: contact_model's normal_force, the approach
 //   rate −(v_i − v_j)·n at the half step, the normal mass m_i m_j/(m_i + m_j) of two free bodies).
 // Against an atom of a pair's plane type (frozen): E* of a rigid body, R and M_n of the other atom.
+// The normal law (hertz or winkler, both on the gap r²/(2R)) is the pair's, chosen in contact_model.
 // The lever arm is the radius in both the velocity and the torque, so the friction force does
 // exactly the work the engine dissipates (the reduced model's contact point, as elfric's scenes).
 // ξ is a scalar along t: when the pair turns, t turns with it and nothing needs projecting; under
@@ -150,15 +151,23 @@ PairElfric::coeff_options PairElfric::coeff_keywords(int narg, char** arg) {
 }
 
 // pair_coeff I J hertz E nu friction f [kappa k] [restitution e] [tension allow|clip] [plane T]
+// pair_coeff I J winkler kz kx friction f [plane T]
 void PairElfric::coeff(int narg, char** arg) {
-  if (narg < 7 || strcmp(arg[2], "hertz") != 0 || strcmp(arg[5], "friction") != 0)
-    error->all(FLERR, "pair_coeff for elfric: expected 'I J hertz E nu friction f [kappa k] [restitution e] [tension allow|clip] [plane T]'");
+  if (narg < 7 || strcmp(arg[5], "friction") != 0)
+    error->all(FLERR, "pair_coeff for elfric: expected 'I J hertz E nu friction f [kappa k] [restitution e] [tension "
+               "allow|clip] [plane T]' or 'I J winkler kz kx friction f [plane T]'");
+  el::normal_law law = el::normal_law::hertz;
+  try {
+    law = el::parse_law(arg[2]);
+  } catch (const std::invalid_argument& e) {
+    error->all(FLERR, "pair_coeff for elfric: {}", e.what());
+  }
   if (!allocated) allocate();
   int ilo, ihi, jlo, jhi;
   utils::bounds(FLERR, arg[0], 1, atom->ntypes, ilo, ihi, error);
   utils::bounds(FLERR, arg[1], 1, atom->ntypes, jlo, jhi, error);
-  const double young = utils::numeric(FLERR, arg[3], false, lmp);
-  const double poisson = utils::numeric(FLERR, arg[4], false, lmp);
+  const double first = utils::numeric(FLERR, arg[3], false, lmp);  // hertz: E; winkler: k_z
+  const double second = utils::numeric(FLERR, arg[4], false, lmp);  // hertz: nu; winkler: k_x
   const double friction = utils::numeric(FLERR, arg[6], false, lmp);
   const coeff_options o = coeff_keywords(narg, arg);
   // A plane is one side of one pair of two different types: no wildcards, no plane-plane pair.
@@ -167,7 +176,10 @@ void PairElfric::coeff(int narg, char** arg) {
                "(single types, no wildcards)", o.plane);
   el::contact_material m{};
   try {
-    m = el::make_material(young, poisson, friction, o.kappa, capacity_, dissipation_, o.plane != 0);
+    // Against a plane Hertz takes the rigid body's E*; a foundation's k_z, k_x are the pair's as given.
+    m = law == el::normal_law::winkler
+            ? el::make_winkler_material(first, second, friction, o.kappa, capacity_, dissipation_)
+            : el::make_material(first, second, friction, o.kappa, capacity_, dissipation_, o.plane != 0);
     el::set_restitution(m, o.restitution, o.clip_tension);
     m.force_relative_merge = force_relative_;
   } catch (const std::invalid_argument& e) {

@@ -1,7 +1,7 @@
 # SPDX-License-Identifier: MIT
 # elfric-lammps (issue 14): the oblique impact against elfric's scene (2D, and 3D with the plane of
 # impact turned; both also with capacity exact), Chung & Ooi's two-sphere tests against `elfric chung-ooi`
-# (issue 16), 2 MPI ranks against 1 (with its negative control) and write_restart/read_restart in 2D
+# (issue 16), law winkler against the scene and against a plane atom, 2 MPI ranks against 1 (with its negative control) and write_restart/read_restart in 2D
 # and 3D (fixed and exact memory), shear.in's energy balance against elfric's friction work, the
 # refusals: Release build only (elfric-lammps is not built with sanitizers). The elfric side
 # (contact_model, the exact store too) in every build.
@@ -28,6 +28,10 @@ if(Python3_FOUND AND TARGET elfric_cli)
            COMMAND ${Python3_EXECUTABLE} ${check} exact $<TARGET_FILE:elfric_cli> $<TARGET_FILE:elfric_lammps> ${impact_input})
   add_test(NAME lammps.exact_scene_3d
            COMMAND ${Python3_EXECUTABLE} ${check} exact3d $<TARGET_FILE:elfric_cli> $<TARGET_FILE:elfric_lammps> ${impact_3d_input})
+  # -var law winkler (2D, 3D; exact memory and capacity 16) against `elfric impact --law winkler`
+  add_test(NAME lammps.winkler_scene
+           COMMAND ${Python3_EXECUTABLE} ${check} winkler $<TARGET_FILE:elfric_cli> $<TARGET_FILE:elfric_lammps>
+                   ${impact_input} ${impact_3d_input})
   add_test(NAME lammps.impact_scene_3d
            COMMAND ${Python3_EXECUTABLE} ${check} scene3d $<TARGET_FILE:elfric_cli> $<TARGET_FILE:elfric_lammps> ${impact_3d_input})
 endif()
@@ -75,5 +79,8 @@ if(Python3_FOUND)
            COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/shear_energy_check.py $<TARGET_FILE:elfric_lammps>
                    ${PROJECT_SOURCE_DIR}/lammps/examples)
 endif()
+# law winkler against a plane atom: R* = r of the disc (negative control: two discs, r/2)
+add_test(NAME lammps.winkler_plane
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/winkler_plane.sh $<TARGET_FILE:elfric_lammps>)
 add_test(NAME lammps.refusals
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/refuses.sh $<TARGET_FILE:elfric_lammps>)

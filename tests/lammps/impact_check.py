@@ -3,6 +3,7 @@
 """elfric-lammps against elfric's own oblique-impact scene, psi_in = 0.25 ... 8.
 
 Usage: impact_check.py scene ELFRIC ELFRIC_LAMMPS INPUT [--table]
+       impact_check.py winkler ELFRIC ELFRIC_LAMMPS INPUT INPUT_3D
        impact_check.py scene3d ELFRIC ELFRIC_LAMMPS INPUT_3D
        impact_check.py exact ELFRIC ELFRIC_LAMMPS INPUT
        impact_check.py exact3d ELFRIC ELFRIC_LAMMPS INPUT_3D
@@ -19,6 +20,10 @@ memory is exact), the xz plane and a plane of impact turned in 3D (a = (1, 2, 2)
 d = (2, 1, -2)/3) each against the scene with exact memory, and against each other (objectivity),
 to 1e-6; and prints, without a tolerance, how far the turned plane moves psi_out at capacity 16
 (where round-off decides which bands merge).
+winkler: impact.in and impact_3d.in with `-var law winkler` (kz, kx of impact_law.in, kappa = kz/kx)
+against `elfric impact --law winkler --param profile=paraboloid,R=...,kz=...,kx=...` with exact
+memory (2D; 3D in the xz plane and turned), to 1e-6, and at capacity 16 (2D) to 1e-4
+(WINKLER_MERGE_TOLERANCE: why not 1e-6).
 exact: impact.in with `capacity exact` against the scene with exact memory (`--capacity 0`), to
 1e-6; at capacity 4 the same input must differ from that scene by more than 1e-6 (its memory
 merges); and the contacts at step 1500 (compute pair/local): with exact memory every error bound
@@ -50,10 +55,15 @@ KAPPA = (2 - NU) / (2 * (1 - NU))
 TOLERANCE = 1e-6
 
 
-def elfric_scene(elfric, psi, trace=False, capacity=16, steps=2000, merge=None):
+# impact_law.in's winkler: an elastic foundation on the pair's paraboloid gap, kappa = kz/kx.
+KZ, KX = 1e15, 8e14
+HERTZ = ["--law", "hertz", "--param", f"R={R / 2!r}", "--body", f"E={E!r},nu={NU!r}"]
+WINKLER = ["--law", "winkler", "--param", f"profile=paraboloid,R={R / 2!r},kz={KZ!r},kx={KX!r}"]
+
+
+def elfric_scene(elfric, psi, trace=False, capacity=16, steps=2000, merge=None, law=HERTZ):
     """elfric's own scene: its rows for the incidences psi (or the trace of the first)."""
-    args = [elfric, "impact", "--law", "hertz", "--param", f"R={R / 2!r}", "--body", f"E={E!r},nu={NU!r}",
-            "--mass", repr(M), "--bodies", "equal", "--friction", repr(F), "--vn", repr(VN),
+    args = [elfric, "impact", *law, "--mass", repr(M), "--bodies", "equal", "--friction", repr(F), "--vn", repr(VN),
             "--capacity", str(capacity), "--steps", str(steps), "--psi", ",".join(map(repr, psi))]
     if merge:
         args += ["--merge-rule", merge]
@@ -67,16 +77,16 @@ def scene_psi_out(elfric, psi_in, **options):
     return {psi: float(r["psi_out"]) for psi, r in zip(psi_in, elfric_scene(elfric, psi_in, **options))}
 
 
-def lammps_psi_out(lammps, script, dt, model, workdir, launcher=(), extra=()):
+def lammps_psi_out(lammps, script, dt, model, workdir, launcher=(), extra=(), kappa=KAPPA):
     """{psi_in: psi_out} of every pair in one run of the input (run in its folder: it includes its neighbours)."""
     out = os.path.join(workdir, "impact.out")
     subprocess.run([*launcher, lammps, "-in", script, "-log", "none", "-screen", "none", "-var", "dt", repr(dt),
                     "-var", "model", model, "-var", "vn", repr(VN), "-var", "out", out, *extra],
                    check=True, cwd=os.path.dirname(script))
-    return read_psi_out(out)
+    return read_psi_out(out, kappa)
 
 
-def read_psi_out(out):
+def read_psi_out(out, kappa=KAPPA):
     """{psi_in: psi_out}: the contact point's velocity after the impact over f kappa v_n."""
     result = {}
     three_d = False
@@ -89,7 +99,7 @@ def read_psi_out(out):
             slide = dv + R * (spin_i + spin_j)
         else:  # along t = -y: the centres, minus the spin of both rims about z
             slide = -dv - R * (spin_i + spin_j)
-        result[psi] = slide / (F * KAPPA * VN)
+        result[psi] = slide / (F * kappa * VN)
     return result
 
 
@@ -213,6 +223,35 @@ def check_merge(elfric, lammps, script):
     return 0 if ok else 1
 
 
+# With 16 bands LAMMPS's round-off in zeta decides near-tied merges at small psi (as for Hertz at
+# other v_n, docs/lammps.md): measured 4.0e-5 against the scene at capacity 16, 1.1e-6 at 64, 2.9e-7
+# with exact memory, which has no merge to choose.
+WINKLER_MERGE_TOLERANCE = 1e-4
+
+
+def check_winkler(elfric, lammps, script, script_3d):
+    """impact.in and impact_3d.in with -var law winkler against the scene with --law winkler."""
+    ok = True
+    law, kappa = ["-var", "law", "winkler"], KZ / KX
+    dt = float(elfric_scene(elfric, [1.0], trace=True, law=WINKLER)[0]["t"])
+    with tempfile.TemporaryDirectory() as workdir:
+        runs = [("2D", script, "exact", [], TOLERANCE), ("2D", script, "16", [], WINKLER_MERGE_TOLERANCE),
+                ("3D, xz plane", script_3d, "exact", [], TOLERANCE),
+                ("3D, turned plane", script_3d, "exact", TURNED, TOLERANCE)]
+        scenes = {}
+        for name, path, capacity, plane, tolerance in runs:
+            got = lammps_psi_out(lammps, path, dt, "elfric", workdir, extra=law + ["-var", "capacity", capacity] + plane,
+                                 kappa=kappa)
+            if capacity not in scenes:
+                scenes[capacity] = scene_psi_out(elfric, sorted(got), capacity=0 if capacity == "exact" else int(capacity),
+                                                 law=WINKLER)
+            d = largest_difference(got, scenes[capacity])
+            print(f"winkler, {name}, capacity {capacity}: largest |psi_out - psi_out(elfric impact --law winkler)| = "
+                  f"{d:.3e} (<= {tolerance:g})")
+            ok = ok and d <= tolerance
+    return 0 if ok else 1
+
+
 def check_mpi(lammps, script, mpirun, extra=()):
     launch = [mpirun, "-np", "2", "--oversubscribe"] + (["--allow-run-as-root"] if os.geteuid() == 0 else [])
     ok = True
@@ -263,6 +302,8 @@ def main():
         return check_exact_3d(*(os.path.abspath(p) for p in sys.argv[2:5]))
     if mode == "merge":
         return check_merge(*(os.path.abspath(p) for p in sys.argv[2:5]))
+    if mode == "winkler":
+        return check_winkler(*(os.path.abspath(p) for p in sys.argv[2:6]))
     if mode == "scene3d":
         return check_scene_3d(*(os.path.abspath(p) for p in sys.argv[2:5]))
     elfric, lammps, script = (os.path.abspath(p) for p in sys.argv[2:5])

@@ -3,8 +3,10 @@
 # elfric-lammps refuses what it cannot do, each with a message that says why: 3D input without
 # atom IDs (the memory is kept from the atom of the lower ID), a missing 'comm_modify vel yes', a
 # bad capacity, an unknown merge rule or force_relative where nothing merges by a rule (3D, exact), a restitution outside (0.01, 1], an unknown tension mode, a plane type not in the
-# pair, a plane whose atoms are not frozen. 3D input itself runs (two overlapping spheres), and so
-# does input with capacity exact in 2D and 3D.
+# pair, a plane whose atoms are not frozen; an unknown normal law, registry laws pair_style elfric
+# refuses (power, cone, cylinder), and for law winkler damping (restitution < 1, tension clip), kappa
+# (it is kz/kx) and a bad kz. 3D input itself runs (two overlapping spheres), and so does input
+# with capacity exact, and with law winkler (capacity 16 and exact), in 2D and 3D.
 set -uo pipefail
 lmp=$1
 work=$(mktemp -d)
@@ -32,7 +34,7 @@ create_atoms 1 single -0.00999 0 0 units box
 create_atoms 1 single 0.00999 0 0 units box
 set type 1 diameter 0.02
 pair_style elfric $3
-pair_coeff * * hertz 2.1e11 0.3 friction 0.3 ${4:-}
+pair_coeff * * ${coeff:-hertz 2.1e11 0.3} friction 0.3 ${4:-}
 fix move all nve/sphere
 run 1
 IN
@@ -48,7 +50,22 @@ for dim in 2 3; do
     echo "FAIL: ${dim}D input with capacity exact must run:"; cat "$work/out"; exit 1
   fi
   echo "ok: ${dim}D input with capacity exact runs"
+  for capacity in 16 exact; do
+    coeff="winkler 1e15 8e14" scene $dim "comm_modify vel yes" "capacity $capacity" "restitution 1" > "$work/in_winkler"
+    if ! "$lmp" -in "$work/in_winkler" -log none > "$work/out" 2>&1 || grep -q ERROR "$work/out"; then
+      echo "FAIL: ${dim}D input with law winkler, capacity $capacity must run:"; cat "$work/out"; exit 1
+    fi
+    echo "ok: ${dim}D input with law winkler, capacity $capacity runs"
+  done
 done
+coeff="hertzz 2.1e11 0.3" scene 2 "comm_modify vel yes" "" | expect "law hertzz" "law = 'hertzz' is not a normal law of pair_style elfric (hertz or winkler)"
+coeff="power 50 3" scene 2 "comm_modify vel yes" "" | expect "law power" "law power is refused: its profile c"
+coeff="cone 0.1 0" scene 2 "comm_modify vel yes" "" | expect "law cone" "law cone is refused: a cone"
+coeff="cylinder 0.01 0" scene 2 "comm_modify vel yes" "" | expect "law cylinder" "law cylinder is refused: it is a plane-strain line contact"
+coeff="winkler 1e15 8e14" scene 2 "comm_modify vel yes" "" "restitution 0.5" | expect "winkler, restitution 0.5" "restitution e = 0.5: Tsuji's damping and its e(alpha) are derived for hertz; law winkler has no damping"
+coeff="winkler 1e15 8e14" scene 3 "comm_modify vel yes" "" "tension clip" | expect "winkler, tension clip" "restitution e = 1, tension clip: Tsuji's damping"
+coeff="winkler 1e15 8e14" scene 2 "comm_modify vel yes" "" "kappa 1.2" | expect "winkler, kappa" "kappa = 1.2: law winkler takes kappa = kz/kx"
+coeff="winkler -1 8e14" scene 2 "comm_modify vel yes" "" | expect "winkler, kz -1" "winkler: kz = -1 must be finite and > 0"
 scene 3 "comm_modify vel yes
 atom_modify id no" "" | expect "3D without atom IDs" "dimension 3 needs atom IDs .*'atom_modify id no' is not supported"
 scene 2 "" "" | expect "no ghost velocities" "add 'comm_modify vel yes'"

@@ -8,13 +8,18 @@
 #include <cstdlib>
 #include <cstring>
 #include <new>
+#include <numbers>
 #include <random>
 #include <stdexcept>
+#include <string>
+#include <utility>
 #include <vector>
 
 #include <elfric/history/tangential_law.hpp>
 #include <elfric/history/vector_bands.hpp>
 #include <elfric/laws/hertz.hpp>
+#include <elfric/laws/winkler.hpp>
+#include <elfric/models/law_registry.hpp>
 #include <elfric/models/restitution.hpp>
 
 #include "contact_model.hpp"
@@ -593,4 +598,140 @@ TEST_CASE("exact 3D state equals capacity 64 until it fills, and survives packin
   const v3 none{0, 0, 0}, slip{0, 1e-7, 0};
   el::step_exact_3d(m, R, here, h, 1e-6, {n0.data(), slip.data(), none.data()}, true);
   CHECK(el::report_exact_3d(here, h).tangential_force == rep.tangential_force);
+}
+
+// ---- normal laws other than Hertz: winkler on the pair's paraboloid gap ----
+
+namespace {
+// A 1 µm coating of modulus 1 GPa as a bed of springs: k_z = E_c/h (lammps/examples/impact.in's winkler).
+constexpr double KZ = 1e15, KX = 8e14;
+
+el::contact_material coated(int capacity = 16) { return el::make_winkler_material(KZ, KX, F, 0, capacity, true); }
+
+elfric::tangential_law<elfric::winkler_law> winkler_engine(const el::contact_material& m) {
+  return elfric::tangential_law<elfric::winkler_law>(
+      elfric::winkler_law(elfric::local_profile::paraboloid("winkler", R), KZ, KX), F, m.kappa);
+}
+
+std::vector<segment> random_winkler_path(unsigned seed, int n) {  // approaches of the coating's scale
+  auto path = random_path(seed, n);
+  for (auto& s : path) s.zeta *= 10, s.dxi *= 10;
+  return path;
+}
+}  // namespace
+
+TEST_CASE("normal laws: every registry law accepted or refused by name") {
+  CHECK(el::parse_law("hertz") == el::normal_law::hertz);
+  CHECK(el::parse_law("winkler") == el::normal_law::winkler);
+  // A law added to the registry must be decided here: accepted, or refused with its reason.
+  for (const auto& info : elfric::law_catalogue()) {
+    if (info.name == "hertz" || info.name == "winkler") continue;
+    try {
+      el::parse_law(std::string(info.name));
+      FAIL("accepted law " << info.name);
+    } catch (const std::invalid_argument& e) {
+      CHECK_THAT(e.what(), Catch::Contains("law " + std::string(info.name) + " is refused: "));
+    }
+  }
+  for (const char* bad : {"Hertz", "winkler2", ""})
+    try {
+      el::parse_law(bad);
+      FAIL("accepted law " << bad);
+    } catch (const std::invalid_argument& e) {
+      CHECK_THAT(e.what(), Catch::Contains(std::string("law = '") + bad + "' is not a normal law"));
+    }
+}
+
+TEST_CASE("winkler material and its refusals") {
+  const auto m = coated();
+  CHECK(m.law == el::normal_law::winkler);
+  CHECK(m.kappa == KZ / KX);  // the registry's winkler law: κ = k_z/k_x
+  const auto refused = [](auto make, const std::string& words) {
+    try {
+      make();
+      FAIL("accepted");
+    } catch (const std::invalid_argument& e) {
+      CHECK_THAT(e.what(), Catch::Contains(words));
+    }
+  };
+  refused([] { el::make_winkler_material(-1, KX, F, 0, 16, true); }, "kz = -1");
+  refused([] { el::make_winkler_material(KZ, 0, F, 0, 16, true); }, "kx = 0");
+  refused([] { el::make_winkler_material(KZ, KX, F, 1.2, 16, true); }, "kappa = 1.2: law winkler takes kappa = kz/kx");
+  refused([] { el::make_winkler_material(KZ, KX, -1, 0, 16, true); }, "friction = -1");
+  refused([] { el::make_winkler_material(KZ, KX, F, 0, 5, true); }, "capacity = 5");
+  // Tsuji's damping is Hertz's: no restitution e < 1 and no clipping for a foundation.
+  auto d = coated();
+  refused([&] { el::set_restitution(d, 0.5, false); }, "restitution e = 0.5: Tsuji's damping");
+  refused([&] { el::set_restitution(d, 1, true); }, "restitution e = 1, tension clip");
+  el::set_restitution(d, 1, false);  // elastic: nothing to add
+  CHECK(d.damping_alpha == 0);
+  CHECK(el::normal_force(d, R, 1e-6, 2.5, 0.01, 1e-3) == 2.5);
+}
+
+TEST_CASE("winkler steps equal the engine") {
+  // The facade with law winkler against tangential_law<winkler_law> (profile paraboloid of the
+  // pair's R, k_z, k_x) on its own state, bitwise: fixed capacities and exact memory.
+  for (const int capacity : {4, 16, el::exact_capacity}) {
+    const auto m = coated(capacity);
+    const auto engine = winkler_engine(m);
+    el::exact_store store(2);
+    const double h = store.acquire();
+    std::vector<double> s(el::state_doubles(capacity == el::exact_capacity ? 4 : capacity));
+    if (capacity != el::exact_capacity) el::reset_state(m, s.data());
+    elfric::fixed_state<4> st4;
+    elfric::fixed_state<16> st16;
+    elfric::dynamic_state exact;
+    for (const auto& step : random_winkler_path(31 + static_cast<unsigned>(capacity), 400)) {
+      const auto out = capacity == el::exact_capacity ? el::step_exact(m, R, store, h, step.zeta, step.dxi)
+                                                      : el::step_contact(m, R, s.data(), step.zeta, step.dxi);
+      el::contact_force direct{};
+      const auto on = [&](auto& st) {
+        const double before = st.dissipation;
+        engine.step(st, step.zeta, st.xi + step.dxi);
+        direct = {engine.normal_force(st), st.tangential_force, st.dissipation - before};
+      };
+      if (capacity == 4) on(st4);
+      if (capacity == 16) on(st16);
+      if (capacity == el::exact_capacity) on(exact);
+      REQUIRE(out.tangential == direct.tangential);
+      REQUIRE(out.normal == direct.normal);
+      REQUIRE(out.dissipation == direct.dissipation);
+      // Elastic foundation under r²/(2R): a² = 2Rζ, F_z = πk_zRζ² (Johnson 1985, elastic foundation; docs/closed_forms.md §4).
+      REQUIRE(out.normal == Approx(std::numbers::pi * KZ * R * step.zeta * step.zeta).epsilon(1e-14));
+    }
+    const auto rep = capacity == el::exact_capacity ? el::report_exact(m, R, store, h) : el::report_contact(m, R, s.data());
+    const double stored = capacity == 4 ? engine.stored_energy(st4)
+                          : capacity == 16 ? engine.stored_energy(st16) : engine.stored_energy(exact);
+    CHECK(rep.stored_energy == stored);
+    CHECK(rep.stored_energy > 0);
+    if (capacity == el::exact_capacity) CHECK(rep.error_bound == 0);
+  }
+  // The law reaches the engine: Hertz of the same contact gives another force.
+  auto a = slot(coated()), b = slot(steel());
+  CHECK(el::step_contact(coated(), R, a.data(), 1e-6, 1e-8).normal != el::step_contact(steel(), R, b.data(), 1e-6, 1e-8).normal);
+}
+
+TEST_CASE("winkler 3D planar path equals the 2D contact") {
+  // The two-component engine with winkler_law (two_component_law): normal x, slip along y, bit
+  // for bit the 2D winkler contact, fixed and exact memory.
+  const auto m = coated(), mx = coated(el::exact_capacity);
+  const v3 n{1, 0, 0}, none{0, 0, 0};
+  auto s3 = slot_3d(m, n);
+  auto s2 = slot(m);
+  el::exact_store flat(2), spatial(3);
+  const double h2 = flat.acquire(), h3 = spatial.acquire_3d(n.data());
+  for (const auto& step : random_winkler_path(5, 400)) {
+    const v3 slip{0, step.dxi, 0};
+    const auto a = el::step_contact(m, R, s2.data(), step.zeta, step.dxi);
+    const auto b = step_3d(m, s3, step.zeta, n, slip, none);
+    const auto ax = el::step_exact(mx, R, flat, h2, step.zeta, step.dxi);
+    const auto bx = el::step_exact_3d(mx, R, spatial, h3, step.zeta, {n.data(), slip.data(), none.data()});
+    for (const auto& [two, three] : {std::pair{a, b}, std::pair{ax, bx}}) {
+      REQUIRE(three.normal == two.normal);
+      REQUIRE(three.tangential[1] == -two.tangential);
+      REQUIRE(three.tangential[0] == 0);
+      REQUIRE(three.tangential[2] == 0);
+      REQUIRE(three.dissipation == two.dissipation);
+    }
+  }
 }
