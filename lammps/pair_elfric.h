@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// pair_style elfric: granular contact of equal discs or spheres (or one and a frozen rigid plane atom), Hertz normal force (optionally Tsuji-damped for a restitution e) and elfric's tangential memory (2D: exact, scalar; 3D: the two-component engine in a frame that turns with the pair).
+// pair_style elfric: granular contact of equal discs or spheres (or one and a frozen rigid plane atom), Hertz normal force (optionally Tsuji-damped for a restitution e) or a Winkler foundation on the paraboloid gap and elfric's tangential memory (2D: exact, scalar; 3D: the two-component engine in a frame that turns with the pair).
 #pragma once
 #include <vector>
 

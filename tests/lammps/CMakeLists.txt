@@ -61,6 +61,9 @@ if(Python3_FOUND)
            COMMAND ${Python3_EXECUTABLE} ${check} restart $<TARGET_FILE:elfric_lammps> ${impact_3d_input} ${turned} capacity=exact)
   add_test(NAME lammps.restart_3d
            COMMAND ${Python3_EXECUTABLE} ${check} restart $<TARGET_FILE:elfric_lammps> ${impact_3d_input} ${turned})
+  # the restart file keeps the pair's normal law (winkler) and its stiffnesses
+  add_test(NAME lammps.restart_winkler
+           COMMAND ${Python3_EXECUTABLE} ${check} restart $<TARGET_FILE:elfric_lammps> ${impact_input} law=winkler)
 endif()
 if(Python3_FOUND AND ELFRIC_MPIRUN)
   add_test(NAME lammps.mpi_two_ranks
@@ -71,6 +74,8 @@ if(Python3_FOUND AND ELFRIC_MPIRUN)
            COMMAND ${Python3_EXECUTABLE} ${check} mpi $<TARGET_FILE:elfric_lammps> ${impact_3d_input} ${ELFRIC_MPIRUN} ${turned} capacity=exact)
   add_test(NAME lammps.mpi_two_ranks_3d
            COMMAND ${Python3_EXECUTABLE} ${check} mpi $<TARGET_FILE:elfric_lammps> ${impact_3d_input} ${ELFRIC_MPIRUN} ${turned})
+  add_test(NAME lammps.mpi_two_ranks_winkler
+           COMMAND ${Python3_EXECUTABLE} ${check} mpi $<TARGET_FILE:elfric_lammps> ${impact_3d_input} ${ELFRIC_MPIRUN} ${turned} law=winkler)
 endif()
 if(Python3_FOUND)
   # shear.in's energy balance (boundary work, remap jumps, kinetic and stored energy) against

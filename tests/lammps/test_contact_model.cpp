@@ -58,6 +58,17 @@ std::vector<double> slot(const el::contact_material& m) {
 struct segment {
   double zeta, dxi;
 };
+/// make() must throw std::invalid_argument whose message contains `words`.
+template <class Make>
+void refused(Make make, const std::string& words) {
+  try {
+    make();
+    FAIL("accepted");
+  } catch (const std::invalid_argument& e) {
+    CHECK_THAT(e.what(), Catch::Contains(words));
+  }
+}
+
 std::vector<segment> random_path(unsigned seed, int n) {
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> zeta(1e-7, 2e-6), dxi(-3e-7, 3e-7);
@@ -77,14 +88,6 @@ TEST_CASE("contact material") {
   const auto plane = el::make_material(E, NU, F, 0, 16, true, true);
   CHECK(plane.effective_modulus == Approx(E / (1 - NU * NU)).epsilon(1e-15));
   CHECK(plane.kappa == Approx((2 - NU) / (2 * (1 - NU))).epsilon(1e-15));
-  const auto refused = [](auto make, const char* word) {
-    try {
-      make();
-      FAIL("accepted");
-    } catch (const std::invalid_argument& e) {
-      CHECK_THAT(e.what(), Catch::Contains(word));
-    }
-  };
   refused([] { el::make_material(-1, NU, F, 0, 16, true); }, "-1");
   refused([] { el::make_material(E, 0.7, F, 0, 16, true); }, "0.7");
   refused([] { el::make_material(E, NU, -0.1, 0, 16, true); }, "friction");
@@ -646,14 +649,6 @@ TEST_CASE("winkler material and its refusals") {
   const auto m = coated();
   CHECK(m.law == el::normal_law::winkler);
   CHECK(m.kappa == KZ / KX);  // the registry's winkler law: κ = k_z/k_x
-  const auto refused = [](auto make, const std::string& words) {
-    try {
-      make();
-      FAIL("accepted");
-    } catch (const std::invalid_argument& e) {
-      CHECK_THAT(e.what(), Catch::Contains(words));
-    }
-  };
   refused([] { el::make_winkler_material(-1, KX, F, 0, 16, true); }, "kz = -1");
   refused([] { el::make_winkler_material(KZ, 0, F, 0, 16, true); }, "kx = 0");
   refused([] { el::make_winkler_material(KZ, KX, F, 1.2, 16, true); }, "kappa = 1.2: law winkler takes kappa = kz/kx");
