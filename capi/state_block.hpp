@@ -36,6 +36,9 @@ struct block_kind {
   const char* name;
   const char* init;  ///< the function that makes one (for the message)
 };
+static_assert(ELFRIC_STATE_LAYOUT_VERSION == state_layout_version, "capi/elfric.h: the scalar state's layout changed");
+static_assert(ELFRIC_VECTOR_STATE_LAYOUT_VERSION == vector_state_layout_version,
+              "capi/elfric.h: the vector state's layout changed");
 inline constexpr block_kind scalar_block{0x43524645, ELFRIC_STATE_LAYOUT_VERSION, "scalar",  // "EFRC" little-endian
                                          "elfric_state_init"};
 inline constexpr block_kind vector_block{0x56524645, ELFRIC_VECTOR_STATE_LAYOUT_VERSION,     // "EFRV"

@@ -43,6 +43,11 @@ struct contact_state {
   double dissipation = 0;      ///< cumulative frictional dissipation (when tracked)
 };
 
+/// The byte layout of contact_state (and fixed_stack) that hosts store: bumped whenever the
+/// order or the set of fields changes, so that stored states of another layout are refused
+/// (capi/elfric.h's ELFRIC_STATE_LAYOUT_VERSION, elfric-lammps's restart files). 3: issue 15's order.
+inline constexpr int state_layout_version = 3;
+
 template <std::size_t N = 16>
 using fixed_state = contact_state<fixed_bands<N>>;
 using dynamic_state = contact_state<dynamic_bands>;

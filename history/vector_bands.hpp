@@ -42,6 +42,9 @@ struct vector_contact_state {
   double dissipation = 0;     ///< cumulative frictional dissipation (docs/vector.md, "the fast engine")
 };
 
+/// The byte layout of vector_contact_state, versioned as state_layout_version (contact_state.hpp).
+inline constexpr int vector_state_layout_version = 2;
+
 template <std::size_t N = 16>
 using fixed_vector_state = vector_contact_state<fixed_vector_bands<N>>;
 using dynamic_vector_state = vector_contact_state<dynamic_vector_bands>;

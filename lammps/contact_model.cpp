@@ -258,6 +258,12 @@ int parse_capacity(const std::string& word) {
   throw std::invalid_argument(fmt::format("capacity = '{}' must be one of 4, 8, 16, 32, 64 or exact", word));
 }
 
+restart_stamp current_restart_stamp() noexcept {
+  // format 1: settings (capacity, dissipation, exchange, merge) and the materials, per type pair
+  return {0x4c524645 /* "EFRL" */, 1, state_layout_version, vector_state_layout_version,
+          static_cast<int>(sizeof(contact_material))};
+}
+
 std::size_t state_doubles(int capacity) {
   if (capacity == exact_capacity) return 1;  // the handle
   return with_capacity<scalar_slot>(capacity, [](auto slot) { return doubles_of(slot); });

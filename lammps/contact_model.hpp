@@ -78,6 +78,15 @@ void set_restitution(contact_material& m, double restitution, bool clip_tension)
 double normal_force(const contact_material& m, double relative_radius, double zeta, double elastic,
                     double normal_mass, double approach_rate) noexcept;
 
+/// What pair_style elfric's restart data starts with: the ints that must match for the file's
+/// settings, materials and contact states to mean what this build reads them as. `format`
+/// covers the pair style's own settings and contact_material; the layouts are elfric's
+/// state_layout_version and vector_state_layout_version (the bytes in the history fix).
+struct restart_stamp {
+  int magic, format, state_layout, vector_state_layout, material_bytes;
+};
+restart_stamp current_restart_stamp() noexcept;
+
 /// Doubles a contact's state occupies in the host's per-contact storage (sizeof rounded up;
 /// exact_capacity: one, the handle of the state in an exact_store; also in 3D).
 std::size_t state_doubles(int capacity);

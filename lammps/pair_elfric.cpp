@@ -472,10 +472,26 @@ double PairElfric::single(int i, int j, int itype, int jtype, double rsq, double
 }
 
 void PairElfric::write_restart_settings(FILE* fp) {
+  const el::restart_stamp stamp = el::current_restart_stamp();
+  fwrite(&stamp, sizeof stamp, 1, fp);
   const int settings[4] = {capacity_, dissipation_, exchange_, force_relative_};
   fwrite(settings, sizeof(int), 4, fp);
 }
+// A file of another build's layout would be read as garbage states: refuse it by name.
 void PairElfric::read_restart_settings(FILE* fp) {
+  const el::restart_stamp want = el::current_restart_stamp();
+  el::restart_stamp got{};
+  if (comm->me == 0) utils::sfread(FLERR, &got, sizeof got, 1, fp, nullptr, error);
+  MPI_Bcast(&got, sizeof got, MPI_BYTE, 0, world);
+  if (got.magic != want.magic)
+    error->all(FLERR, "read_restart: the pair_style elfric data in this file predates its versioned format (or is not "
+               "elfric's): its contact states cannot be read; start again from the input");
+  if (got.format != want.format || got.state_layout != want.state_layout ||
+      got.vector_state_layout != want.vector_state_layout || got.material_bytes != want.material_bytes)
+    error->all(FLERR, "read_restart: the pair_style elfric data in this file is format {}, state layouts {} and {}, "
+               "materials of {} bytes; this elfric-lammps reads format {}, layouts {} and {}, {} bytes: start again "
+               "from the input", got.format, got.state_layout, got.vector_state_layout, got.material_bytes, want.format,
+               want.state_layout, want.vector_state_layout, want.material_bytes);
   int settings[4];
   if (comm->me == 0) utils::sfread(FLERR, settings, sizeof(int), 4, fp, nullptr, error);
   MPI_Bcast(settings, 4, MPI_INT, 0, world);
@@ -485,7 +501,8 @@ void PairElfric::read_restart_settings(FILE* fp) {
   force_relative_ = settings[3] != 0;
 }
 
-// LAMMPS calls only write_restart/read_restart: the settings (capacity, dissipation, exchange, merge) go first.
+// LAMMPS calls only write_restart/read_restart: the stamp and the settings (capacity, dissipation, exchange,
+// merge) go first.
 void PairElfric::write_restart(FILE* fp) {
   write_restart_settings(fp);
   for (int i = 1; i <= atom->ntypes; i++)

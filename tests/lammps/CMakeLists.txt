@@ -52,6 +52,8 @@ if(Python3_FOUND AND TARGET elfric_cli)
 endif()
 if(Python3_FOUND)
   add_test(NAME lammps.restart COMMAND ${Python3_EXECUTABLE} ${check} restart $<TARGET_FILE:elfric_lammps> ${impact_input})
+  # a restart file of another format or layout is refused by name
+  add_test(NAME lammps.restart_stamp COMMAND ${Python3_EXECUTABLE} ${check} restart_stamp $<TARGET_FILE:elfric_lammps> ${impact_input})
   # the restart file keeps the merge rule (capacity 4: a merge on most loading steps)
   add_test(NAME lammps.restart_merge
            COMMAND ${Python3_EXECUTABLE} ${check} restart $<TARGET_FILE:elfric_lammps> ${impact_input} capacity=4 merge=force_relative)

@@ -10,6 +10,7 @@ Usage: impact_check.py scene ELFRIC ELFRIC_LAMMPS INPUT [--table]
        impact_check.py merge ELFRIC ELFRIC_LAMMPS INPUT
        impact_check.py mpi ELFRIC_LAMMPS INPUT MPIRUN [NAME=VALUE ...]
        impact_check.py restart ELFRIC_LAMMPS INPUT [NAME=VALUE ...]
+       impact_check.py restart_stamp ELFRIC_LAMMPS INPUT
 scene: runs `elfric impact --bodies equal` (two equal steel spheres, Hertz, f = 0.3, capacity 16) and
 lammps/examples/impact.in with the same law, f, kappa, masses and time step, and fails unless
 psi_out agrees to 1e-6 at every incidence. --table also runs LAMMPS's own `tangential mindlin`
@@ -40,6 +41,8 @@ off, 2 ranks must give the
 between ranks (exchange no) must not (the negative control: > 1e-6).
 restart: the run stopped at step 1500 with write_restart and continued by INPUT's *_resume.in must
 give the uninterrupted run's result to round-off (1e-12).
+restart_stamp: a restart file whose pair_style elfric stamp is damaged (another format number; no
+stamp, as before the stamp existed) must be refused by read_restart with an ERROR naming it.
 NAME=VALUE: further -var NAME VALUE for every run (impact_3d.in's plane of impact).
 """
 import csv
@@ -285,6 +288,28 @@ def check_restart(lammps, script, extra=()):
     return 0 if d <= 1e-12 else 1
 
 
+def check_restart_stamp(lammps, script):
+    resume = os.path.splitext(script)[0] + "_resume.in"
+    ok = True
+    with tempfile.TemporaryDirectory() as workdir:
+        out = os.path.join(workdir, "impact.out")
+        subprocess.run([lammps, "-in", script, "-log", "none", "-screen", "none", "-var", "dt", repr(DT),
+                        "-var", "vn", repr(VN), "-var", "stop", "1500", "-var", "out", out],
+                       check=True, cwd=os.path.dirname(script))
+        data = open(out + ".restart", "rb").read()
+        at = data.find(b"EFRL")  # the stamp's magic, little-endian 0x4c524645
+        damaged = {"format 99": data[:at + 4] + (99).to_bytes(4, "little") + data[at + 8:],
+                   "predates its versioned format": data[:at] + b"XXXX" + data[at + 4:]}
+        for expected, content in damaged.items():
+            open(out + ".restart", "wb").write(content)
+            run = subprocess.run([lammps, "-in", resume, "-log", "none", "-var", "out", out],
+                                 capture_output=True, text=True, cwd=os.path.dirname(script))
+            refused = run.returncode != 0 and "ERROR" in run.stdout and expected in run.stdout
+            print(f"restart file with a damaged stamp ({expected}): {'refused' if refused else 'NOT refused'}")
+            ok = ok and at >= 0 and refused
+    return 0 if ok else 1
+
+
 def variables(pairs):
     """NAME=VALUE ... as -var NAME VALUE ..."""
     return [word for pair in pairs for word in ("-var", *pair.split("=", 1))]
@@ -294,6 +319,8 @@ def main():
     mode = sys.argv[1]
     if mode == "mpi":
         return check_mpi(os.path.abspath(sys.argv[2]), os.path.abspath(sys.argv[3]), sys.argv[4], variables(sys.argv[5:]))
+    if mode == "restart_stamp":
+        return check_restart_stamp(os.path.abspath(sys.argv[2]), os.path.abspath(sys.argv[3]))
     if mode == "restart":
         return check_restart(os.path.abspath(sys.argv[2]), os.path.abspath(sys.argv[3]), variables(sys.argv[4:]))
     if mode == "exact":
