@@ -47,6 +47,11 @@ struct contact_state {
 /// order or the set of fields changes, so that stored states of another layout are refused
 /// (capi/elfric.h's ELFRIC_STATE_LAYOUT_VERSION, elfric-lammps's restart files). 3: issue 15's order.
 inline constexpr int state_layout_version = 3;
+// The layout the comment above promises, checked: 7 doubles, then the band count (the stack's
+// first member), so that both lie in the state's first 64 bytes.
+static_assert(offsetof(contact_state<fixed_bands<16>>, bands) == 7 * sizeof(double) &&
+                  sizeof(contact_state<fixed_bands<16>>) == 40 * 16 + 72,
+              "contact_state's layout changed: bump state_layout_version (and the C API's macro)");
 
 template <std::size_t N = 16>
 using fixed_state = contact_state<fixed_bands<N>>;

@@ -3,7 +3,7 @@
 //
 // The loop is `engine.step(state[c], ζ[c], ξ[c])` for every contact, so its results are
 // bit-identical to stepping each contact alone; what it adds is software prefetch. A host's
-// states are megabytes (fixed_state<16> is 576 B per contact) and each step touches a few
+// states are megabytes (fixed_state<16> is 712 B per contact) and each step touches a few
 // cache lines of a state that was last used a whole time step ago, so the step waits on memory
 // unless the lines are requested ahead: the head of the state of contact c + state_distance
 // (the scalars and the band count: contact_state.hpp puts them in its first 64 bytes) and the

@@ -44,6 +44,9 @@ struct vector_contact_state {
 
 /// The byte layout of vector_contact_state, versioned as state_layout_version (contact_state.hpp).
 inline constexpr int vector_state_layout_version = 2;
+static_assert(offsetof(vector_contact_state<fixed_vector_bands<16>>, bands) == 7 * sizeof(double) &&
+                  sizeof(vector_contact_state<fixed_vector_bands<16>>) == 48 * 16 + 72,
+              "vector_contact_state's layout changed: bump vector_state_layout_version (and the C API's macro)");
 
 template <std::size_t N = 16>
 using fixed_vector_state = vector_contact_state<fixed_vector_bands<N>>;
