@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cstdint>
 #include <cstddef>
+#include <optional>
 #include <string>
 #include <thread>
 #include <vector>
@@ -12,6 +13,7 @@
 #include <benchmark/benchmark.h>
 #include <fmt/format.h>
 
+#include <elfric/history/step_batch.hpp>
 #include <elfric/history/tangential_law.hpp>
 #include <elfric/laws/hertz.hpp>
 
@@ -98,13 +100,21 @@ batch_result measure_batch(const std::string& method, batch_arrays& arrays, cons
   return {method, arrays.size(), steps, t1 * per, t2 * per, bytes};
 }
 
-/// The engine on an array of fixed_state<N> (one allocation for all contacts, freed on return).
+/// The engine on an array of fixed_state<N> (one allocation for all contacts, freed on return):
+/// a plain loop over each chunk, or with `ahead`, one history/step_batch.hpp call per chunk.
 template <std::size_t N>
 batch_result engine_batch(batch_arrays& arrays, const tangential_law<hertz_law>& engine, std::size_t warmup,
-                          std::size_t steps) {
+                          std::size_t steps, std::optional<batch_prefetch> ahead = std::nullopt) {
   std::vector<fixed_state<N>> states(arrays.size());
-  return measure_batch(fmt::format("capacity-{}", N), arrays, engine.law(), warmup, steps, sizeof(fixed_state<N>),
+  const std::string name = ahead ? fmt::format("capacity-{} step_batch {},{}", N, ahead->state_distance, ahead->band_distance)
+                                 : fmt::format("capacity-{}", N);
+  return measure_batch(name, arrays, engine.law(), warmup, steps, sizeof(fixed_state<N>),
                        [&](std::size_t j0, std::size_t j1) {
+                         if (ahead) {
+                           step_batch(engine, j1 - j0, strided(&states[j0]), strided<const double>(&arrays.zeta_[j0]),
+                                      strided<const double>(&arrays.xi_[j0]), {strided(&arrays.fx_[j0])}, *ahead);
+                           return;
+                         }
                          for (std::size_t j = j0; j < j1; ++j) {
                            engine.step(states[j], arrays.zeta_[j], arrays.xi_[j]);
                            arrays.fx_[j] = states[j].tangential_force;
@@ -114,7 +124,8 @@ batch_result engine_batch(batch_arrays& arrays, const tangential_law<hertz_law>&
 
 inline std::vector<batch_result> batch_throughput(const std::vector<const path_set*>& kinds, std::size_t contacts,
                                                   std::size_t warmup, std::size_t steps,
-                                                  const tangential_law<hertz_law>& engine, const dem_shortcut& dem) {
+                                                  const tangential_law<hertz_law>& engine, const dem_shortcut& dem,
+                                                  batch_prefetch ahead) {
   std::vector<batch_result> out;
   const hertz_law& law = engine.law();
   batch_arrays arrays(kinds, contacts);
@@ -135,6 +146,7 @@ inline std::vector<batch_result> batch_throughput(const std::vector<const path_s
   }
   out.push_back(engine_batch<4>(arrays, engine, warmup, steps));
   out.push_back(engine_batch<16>(arrays, engine, warmup, steps));
+  out.push_back(engine_batch<16>(arrays, engine, warmup, steps, ahead));
   for (double v : arrays.fx_) sink += v;
   benchmark::DoNotOptimize(sink);
   return out;

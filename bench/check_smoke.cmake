@@ -107,4 +107,24 @@ endforeach()
 # The floor (issue 15): the shortcut, capacity 16 and exact on every path, finite positive times and ratios.
 check_path_section(floor "capacity-16;dem-shortcut;exact" "ns_per_step;real_over_floor;over_shortcut_floor"
                    "ns_per_step;real_over_floor;over_shortcut_floor" "walk, impact and fretting")
+# The host with arrays (issue 15, item 2): every method's loop over the arrays, and the engines'
+# step_batch, finite positive times and ratios on every path (the shortcut has no step_batch).
+check_path_section(host_arrays "capacity-16;dem-shortcut;exact" "arrays_ns_per_step;real_ns_per_step;arrays_over_shortcut"
+                   "arrays_ns_per_step;real_ns_per_step;arrays_over_shortcut" "walk, impact and fretting")
+math(EXPR hlast "${host_arrays_count} - 1")
+foreach(i RANGE ${hlast})
+  string(JSON method GET "${json}" host_arrays methods ${i} method)
+  if(method STREQUAL "dem-shortcut")
+    continue()
+  endif()
+  foreach(kind walk impact fretting)
+    foreach(field batch_ns_per_step batch_over_arrays batch_over_shortcut)
+      string(JSON type TYPE "${json}" host_arrays methods ${i} paths ${kind} ${field})
+      string(JSON value GET "${json}" host_arrays methods ${i} paths ${kind} ${field})
+      if(NOT type STREQUAL "NUMBER" OR value MATCHES "^-" OR value EQUAL 0)
+        message(FATAL_ERROR "host_arrays ${method}/${kind}: ${field} = ${value}, not a finite number > 0")
+      endif()
+    endforeach()
+  endforeach()
+endforeach()
 message(STATUS "elfric-bench smoke JSON: ${count} methods, all finite; vector section: ${vector_count} methods, ${nratios} ratios; floor: ${floor_count} methods")

@@ -6,9 +6,12 @@
 #include <cmath>
 #include <cstddef>
 #include <memory>
+#include <type_traits>
 #include <vector>
 
 #include <benchmark/benchmark.h>
+
+#include <elfric/history/step_batch.hpp>
 
 #include "methods.hpp"
 #include "paths.hpp"
@@ -31,12 +34,20 @@ inline double checksum(force_pair r) noexcept { return r.fz + r.fx; }
 /// Contacts of the floor: 8 exact states of at most ~2 kB (the paths' peak) fit a 32 kB L1.
 inline constexpr std::size_t floor_contacts = 8;
 
+/// How the host reaches the method each time step (issue 15, item 2). `per_contact`: contact
+/// by contact, reading each one's path point (a plain DEM loop, the main table). A host with
+/// kinematics arrays gathers ζ and ξ of every contact first and reads F_z and F_x from arrays
+/// after: `gathered` loops over the arrays contact by contact, `batch` makes one
+/// history/step_batch.hpp call with its software prefetch (engine methods only).
+enum class host_loop { per_contact, gathered, batch };
+
 template <class Method, class Sample = sample>
 class contact_array {
  public:
   template <class Paths>
-  contact_array(std::shared_ptr<const Method> method, const Paths& paths, std::size_t contacts, bool lockstep = false)
-      : method_(std::move(method)), mask_(paths.length - 1) {
+  contact_array(std::shared_ptr<const Method> method, const Paths& paths, std::size_t contacts, bool lockstep = false,
+                host_loop loop = host_loop::per_contact, batch_prefetch ahead = {})
+      : method_(std::move(method)), mask_(paths.length - 1), loop_(loop), ahead_(ahead) {
     const std::size_t p = lockstep ? 1 : paths.variants.size();
     for (std::size_t c = 0; c < contacts; ++c) {
       lap_.push_back(paths.variants[c % p].data());
@@ -49,6 +60,9 @@ class contact_array {
   double step_all() {
     ensure_states();
     double sum = 0;
+    if constexpr (std::is_same_v<Sample, sample>) {
+      if (loop_ != host_loop::per_contact) return step_arrays();
+    }
     for (std::size_t c = 0; c < lap_.size(); ++c) {
       sum += checksum(method_->step(states_[c], lap_[c][(time_ + offset_[c]) & mask_]));
     }
@@ -86,6 +100,31 @@ class contact_array {
   void ensure_states() {
     if (states_.empty())
       for (std::size_t c = 0; c < lap_.size(); ++c) states_.push_back(method_->make_state());
+    if (loop_ != host_loop::per_contact && zeta_.empty()) zeta_.assign(lap_.size(), 0), xi_ = fx_ = fz_ = zeta_;
+  }
+  /// The host with kinematics arrays: gather, step (a loop, or one step_batch call), read the forces.
+  double step_arrays() {
+    const std::size_t n = lap_.size();
+    for (std::size_t c = 0; c < n; ++c) {
+      const sample& p = lap_[c][(time_ + offset_[c]) & mask_];
+      zeta_[c] = p.zeta, xi_[c] = p.xi;
+    }
+    if constexpr (requires { method_->engine(); }) {
+      if (loop_ == host_loop::batch) {
+        step_batch(method_->engine(), n, strided(states_.data()), strided<const double>(zeta_.data()),
+                   strided<const double>(xi_.data()), {strided(fx_.data()), strided(fz_.data())}, ahead_);
+      }
+    }
+    if (loop_ == host_loop::gathered) {
+      for (std::size_t c = 0; c < n; ++c) {
+        const force_pair r = method_->step(states_[c], sample{zeta_[c], xi_[c]});
+        fz_[c] = r.fz, fx_[c] = r.fx;
+      }
+    }
+    double sum = 0;
+    for (std::size_t c = 0; c < n; ++c) sum += fz_[c] + fx_[c];
+    ++time_;
+    return sum;
   }
 
   std::shared_ptr<const Method> method_;
@@ -95,6 +134,9 @@ class contact_array {
   std::vector<typename Method::state> states_;
   std::size_t time_ = 0;
   bool warm_ = false;
+  host_loop loop_;
+  batch_prefetch ahead_;
+  std::vector<double> zeta_, xi_, fx_, fz_;  // the host's arrays (not per_contact)
 };
 
 /// Scaling with path length: one iteration runs every contact through one whole lap from a

@@ -22,6 +22,7 @@
 
 #include "batch.hpp"
 #include "fixture.hpp"
+#include "host_arrays_report.hpp"
 #include "methods.hpp"
 #include "paths.hpp"
 #include "report.hpp"
@@ -108,6 +109,24 @@ class suite {
       register_array(bench_name, array);
     }
   }
+  /// The host with kinematics arrays beside the real loop (issue 15, item 2): `arrays/<name>/<path>`
+  /// gathers and loops; with `batch`, also `batch/<name>/<path>`: one step_batch call with `ahead`.
+  template <class Factory>
+  void add_host_arrays(const std::string& name, Factory factory, bool batch, batch_prefetch ahead) {
+    for (const path_set& ps : paths_) {
+      auto method = std::make_shared<const std::decay_t<decltype(*factory(ps))>>(*factory(ps));
+      using M = std::decay_t<decltype(*method)>;
+      const std::string kind(bench::name(ps.kind));
+      for (const host_loop loop : {host_loop::gathered, host_loop::batch}) {
+        if (loop == host_loop::batch && !batch) continue;
+        auto array = std::make_shared<contact_array<M>>(method, ps, cfg_.contacts, false, loop, ahead);
+        const std::string bench_name = fmt::format("{}/{}/{}", loop == host_loop::batch ? "batch" : "arrays", name, kind);
+        steps_per_iteration_[bench_name] = static_cast<double>(cfg_.contacts);
+        host_target_[bench_name] = {name, kind, loop == host_loop::batch};
+        register_array(bench_name, array);
+      }
+    }
+  }
   /// A contact array as a Google Benchmark and as a --profile target.
   template <class Array>
   void register_array(const std::string& bench_name, std::shared_ptr<Array> array) {
@@ -156,6 +175,10 @@ class suite {
       if (const auto t = length_target_.find(bench_name); t != length_target_.end())
         length_series_[t->second.first][t->second.second].ns = ns;
       if (const auto t = floor_target_.find(bench_name); t != floor_target_.end()) floor_[t->second.first][t->second.second] = ns;
+      if (const auto t = host_target_.find(bench_name); t != host_target_.end()) {
+        host_loop_times& h = host_arrays_[t->second.method][t->second.kind];
+        (t->second.batch ? h.batch : h.gathered) = ns;
+      }
     }
   }
 
@@ -164,6 +187,9 @@ class suite {
   [[nodiscard]] const std::map<std::string, std::map<std::string, cell>>& table() const { return table_; }
   [[nodiscard]] const std::map<std::string, std::vector<point>>& length_series() const { return length_series_; }
   [[nodiscard]] const std::map<std::string, std::map<std::string, double>>& floor() const { return floor_; }
+  [[nodiscard]] const std::map<std::string, std::map<std::string, host_loop_times>>& host_arrays() const {
+    return host_arrays_;
+  }
 
  private:
   const run_config& cfg_;
@@ -179,6 +205,12 @@ class suite {
   std::map<std::string, std::pair<std::string, std::size_t>> length_target_;
   std::map<std::string, std::pair<std::string, std::string>> floor_target_;
   std::map<std::string, std::map<std::string, double>> floor_;  // method -> path kind -> ns per step
+  struct host_target {
+    std::string method, kind;
+    bool batch;
+  };
+  std::map<std::string, host_target> host_target_;
+  std::map<std::string, std::map<std::string, host_loop_times>> host_arrays_;  // method -> path kind
   std::map<std::string, std::map<std::string, cell>> table_;
   std::map<std::string, std::vector<point>> length_series_;
 };
@@ -204,7 +236,7 @@ auto capacity(const setting& s, bool energy = false, merge_rule rule = merge_rul
   };
 }
 
-void register_methods(suite& b, const setting& s) {
+void register_methods(suite& b, const setting& s, batch_prefetch ahead) {
   const auto dynamic = [&s](double delta, bool energy) {
     return [&s, delta, energy](const path_set&) {
       return std::make_shared<engine_method<dynamic_bands>>(s.law, s.f, s.kappa, history_options{delta, energy});
@@ -236,9 +268,22 @@ void register_methods(suite& b, const setting& s) {
   b.add_floor("dem-shortcut", [dem](const path_set&) { return std::make_shared<competitor_method<dem_shortcut>>(dem); });
   b.add_floor("capacity-16", capacity<16>(s));
   b.add_floor("exact", dynamic(0, false));
+  // The host with kinematics arrays: a loop over them, and step_batch with its prefetch (issue 15, item 2).
+  b.add_host_arrays("dem-shortcut", [dem](const path_set&) { return std::make_shared<competitor_method<dem_shortcut>>(dem); },
+                    false, ahead);
+  b.add_host_arrays("capacity-16", capacity<16>(s), true, ahead);
+  b.add_host_arrays("exact", dynamic(0, false), true, ahead);
   // Capacity scaling beyond the main table (the impact path fills the stack).
   b.add_on("capacity-64", capacity<64>(s), 1, false);
   b.add_on("capacity-128", capacity<128>(s), 1, false);
+}
+
+/// The main table's ns per step, for the host-arrays section's comparison with the real loop.
+std::map<std::string, std::map<std::string, double>> real_loop_ns(const std::map<std::string, std::map<std::string, cell>>& table) {
+  std::map<std::string, std::map<std::string, double>> out;
+  for (const auto& [m, per] : table)
+    for (const auto& [kind, c] : per) out[m][kind] = c.ns;
+  return out;
 }
 
 void register_length_scaling(suite& b, const setting& s) {
@@ -281,6 +326,7 @@ struct options {
   std::string mode = "full";
   std::string json, tsv, markdown, profile;
   std::size_t profile_steps = 2000;
+  elfric::batch_prefetch prefetch{};  ///< for the batch/ benchmarks
   std::vector<char*> passthrough;
 };
 
@@ -311,10 +357,22 @@ options parse(int argc, char** argv) {
       } catch (const std::exception&) {
         usage_error(fmt::format("--profile-steps = {}, but must be a positive integer", v));
       }
+    } else if (a == "--prefetch") {
+      const std::string v = value("STATE,BAND: distances in contacts, 0 = off");
+      std::size_t used = 0, comma = v.find(',');
+      try {
+        o.prefetch.state_distance = std::stoul(v.substr(0, comma), &used);
+        if (comma == std::string::npos || used != comma || v[0] == '-' || v[comma + 1] == '-') throw std::invalid_argument(v);
+        o.prefetch.band_distance = std::stoul(v.substr(comma + 1), &used);
+        if (used != v.size() - comma - 1) throw std::invalid_argument(v);
+      } catch (const std::exception&) {
+        usage_error(fmt::format("--prefetch = {}, but must be STATE,BAND: two integers >= 0 (0 turns a stage off)", v));
+      }
     } else if (a.rfind("--benchmark_", 0) == 0) o.passthrough.push_back(argv[i]);
     else if (a == "--help" || a == "-h") {
       std::puts("elfric-bench [--quick | --smoke] [--json FILE] [--tsv FILE] [--markdown FILE]\n"
-                "             [--profile NAME [--profile-steps N]] [--benchmark_* flags]");
+                "             [--profile NAME [--profile-steps N]] [--prefetch STATE,BAND] [--benchmark_* flags]\n"
+                "--prefetch: step_batch's distances for the batch/ benchmarks (default 16,8; 0 turns a stage off)");
       std::exit(0);
     } else usage_error(fmt::format("unknown option {} (see --help)", a));
   }
@@ -337,7 +395,7 @@ int main(int argc, char** argv) {
     const run_config cfg = config_for(opt.mode);
     const setting s;
     suite b(cfg, s);
-    register_methods(b, s);
+    register_methods(b, s, opt.prefetch);
     register_length_scaling(b, s);
     if (!opt.profile.empty()) {  // one scalar benchmark under valgrind: nothing else is set up
       if (!b.profile(opt.profile, opt.profile_steps)) usage_error(fmt::format("--profile = {}: no such benchmark", opt.profile));
@@ -359,11 +417,11 @@ int main(int argc, char** argv) {
     for (const auto& ps : b.paths()) kinds.push_back(&ps);
     const elfric::tangential_law<elfric::hertz_law> engine(s.law, s.f, s.kappa, {0, false});
     const dem_shortcut dem(s.law, s.f, s.pair.effective_shear_modulus());
-    const auto batch = batch_throughput(kinds, cfg.batch_contacts, cfg.batch_warmup, cfg.batch_steps, engine, dem);
+    const auto batch = batch_throughput(kinds, cfg.batch_contacts, cfg.batch_warmup, cfg.batch_steps, engine, dem, opt.prefetch);
 
     report rep{cfg.mode, cfg.length, cfg.variants, cfg.contacts, load_before, load_average(),
                b.methods(), b.table(), b.length_series(), batch, oblique_impacts(s, cfg.mode == "smoke"),
-               vec.results(), b.floor()};
+               vec.results(), b.floor(), host_arrays_results{opt.prefetch, b.host_arrays(), real_loop_ns(b.table())}};
     if (!opt.json.empty()) write_atomically(opt.json, rep.json());
     if (!opt.tsv.empty()) write_atomically(opt.tsv, rep.tsv());
     if (!opt.markdown.empty()) write_atomically(opt.markdown, rep.markdown());

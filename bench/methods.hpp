@@ -26,6 +26,8 @@ class engine_method {
     engine_.step(s, p.zeta, p.xi);
     return {engine_.normal_force(s), s.tangential_force};
   }
+  /// The engine itself, for history/step_batch.hpp (fixture.hpp's host_loop::batch).
+  [[nodiscard]] const tangential_law<hertz_law>& engine() const noexcept { return engine_; }
   /// Fixed storage: the whole struct. Dynamic: the struct plus the bands in use now.
   [[nodiscard]] static std::size_t bytes(const state& s) noexcept {
     return sizeof(state) + (is_dynamic ? s.bands.size() * sizeof(band) : 0);

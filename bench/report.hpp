@@ -14,6 +14,7 @@
 
 #include "batch.hpp"
 #include "fixture.hpp"
+#include "host_arrays_report.hpp"
 #include "impact_accuracy.hpp"
 #include "json_number.hpp"
 #include "vector_report.hpp"
@@ -78,6 +79,7 @@ struct report {
   impact_accuracy impact;
   vector_results vector;
   std::map<std::string, std::map<std::string, double>> floor;  ///< method -> path kind -> ns per step (fixture.hpp)
+  host_arrays_results host_arrays;
 
   /// Over the paths: mean ns per step (each path has as many steps), the largest bytes and error.
   [[nodiscard]] cell overall(const std::string& m) const {
@@ -201,7 +203,7 @@ struct report {
       o += fmt::format("    {{\"method\": \"{}\", \"max_abs_error\": {}, \"psi_out\": [{}]}}{}\n", r.method,
                        num(r.max_error), join(r.psi_out), i + 1 < impact.rows().size() ? "," : "");
     }
-    o += "  ]},\n" + floor_json() + vector.json() + "\n}\n";
+    o += "  ]},\n" + floor_json() + host_arrays.json() + vector.json() + "\n}\n";
     return o;
   }
 
@@ -226,7 +228,7 @@ struct report {
                        p.at("walk").max_error, p.at("impact").max_error, p.at("fretting").max_error,
                        pareto(m) ? "yes" : "");
     }
-    return o + "\n" + floor_markdown() + "\nTwo tangential components (the vector section):\n\n" + vector.markdown();
+    return o + "\n" + floor_markdown() + "\n" + host_arrays.markdown() + "\nTwo tangential components (the vector section):\n\n" + vector.markdown();
   }
 
   [[nodiscard]] std::string summary() const {
@@ -242,7 +244,7 @@ struct report {
     for (const auto& r : impact.rows()) o += fmt::format("  {:<22} {:.3g}\n", r.method, r.max_error);
     for (const auto& [m, per] : floor)
       o += fmt::format("floor {:<14} {:.1f} ns/step over the paths (real loop {:.1f})\n", m, mean(per), ns(m));
-    return o + vector.summary();
+    return o + host_arrays.summary() + vector.summary();
   }
 
  private:

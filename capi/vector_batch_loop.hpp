@@ -32,11 +32,8 @@ void vector_step_batch_loop(const Engine& engine, std::size_t n, const vector_ba
   const strided<double> fx = optional_output(a.fx, unwanted), fy = optional_output(a.fy, unwanted);
   const strided<State> states(&payload_as<State>(a.states), static_cast<std::ptrdiff_t>(a.state_stride));
   const strided<const double> zeta = a.zeta.view(), xi_x = a.xi_x.view(), xi_y = a.xi_y.view();
-  const batch_prefetch ahead{};
   for (std::size_t i = 0; i < n; ++i) {
-    if (i + ahead.state_distance < n)
-      detail::prefetch_lines(&states[i + ahead.state_distance], detail::state_head_bytes<State>);
-    if (i + ahead.band_distance < n) detail::prefetch_top_bands(states[i + ahead.band_distance]);
+    detail::prefetch_ahead(states, i, n, batch_prefetch{});
     State& st = states[i];
     try {
       check_block_of<vector_block>(st, tag);

@@ -45,10 +45,13 @@ struct batch_outputs {
   strided<step_regime> regime{};     ///< what each step did, when data != nullptr
 };
 
-/// Prefetch distances in contacts: the issue-15 prototype's values, not yet re-measured on this code.
+/// Prefetch distances in contacts; 0 turns a stage off (`batch_prefetch::none()`: the plain
+/// loop). The defaults are the issue-15 prototype's; elfric-bench's `batch/` benchmarks
+/// measure them against other distances and against no prefetch (docs/performance.md).
 struct batch_prefetch {
   std::size_t state_distance = 16;  ///< stage one: the state's head (state_head_bytes)
   std::size_t band_distance = 8;    ///< stage two: the top two bands (address read from the state)
+  [[nodiscard]] static constexpr batch_prefetch none() noexcept { return {0, 0}; }
 };
 
 namespace detail {
@@ -74,6 +77,15 @@ void prefetch_top_bands(const State& st) noexcept {
   }
 }
 
+/// Both stages for the contact at `c` of `count`: the heads `state_distance` ahead, the top
+/// bands `band_distance` ahead (shared by the scalar and the vector batch loops).
+template <class State>
+void prefetch_ahead(strided<State> states, std::size_t c, std::size_t count, batch_prefetch ahead) noexcept {
+  if (ahead.state_distance > 0 && c + ahead.state_distance < count)
+    prefetch_lines(&states[c + ahead.state_distance], state_head_bytes<State>);
+  if (ahead.band_distance > 0 && c + ahead.band_distance < count) prefetch_top_bands(states[c + ahead.band_distance]);
+}
+
 }  // namespace detail
 
 /// Steps `count` contacts, each along the straight segment to (ζ[c], ξ[c]) (Engine::step:
@@ -91,9 +103,7 @@ void step_batch(const Engine& engine, std::size_t count, strided<State> states, 
                 strided<const double> xi, const batch_outputs& out, batch_prefetch ahead = {})
     noexcept(noexcept(engine.step(states[0], 0.0, 0.0))) {
   for (std::size_t c = 0; c < count; ++c) {
-    if (c + ahead.state_distance < count)
-      detail::prefetch_lines(&states[c + ahead.state_distance], detail::state_head_bytes<State>);
-    if (c + ahead.band_distance < count) detail::prefetch_top_bands(states[c + ahead.band_distance]);
+    detail::prefetch_ahead(states, c, count, ahead);
     State& st = states[c];
     const step_result r = engine.step(st, zeta[c], xi[c]);
     out.tangential_force[c] = st.tangential_force;

@@ -50,7 +50,8 @@ bool same_state(const contact_state<Storage>& a, const contact_state<Storage>& b
 /// Runs the paths through step_batch on an array of structs and, beside it, each contact
 /// alone; counts the contact-steps whose state, F_x, F_z or regime differ in any bit.
 template <class State>
-int batch_mismatches(const tangential_law<hertz_law>& engine, const std::vector<std::vector<testing::vertex>>& paths) {
+int batch_mismatches(const tangential_law<hertz_law>& engine, const std::vector<std::vector<testing::vertex>>& paths,
+                     batch_prefetch ahead = {}) {
   const std::size_t n = paths.size();
   std::vector<host_contact<State>> host(n);
   std::vector<State> alone(n);
@@ -61,7 +62,8 @@ int batch_mismatches(const tangential_law<hertz_law>& engine, const std::vector<
     step_batch(engine, n, strided<State>(&host[0].state, stride), strided<const double>(&host[0].zeta, stride),
                strided<const double>(&host[0].xi, stride),
                {strided<double>(&host[0].fx, stride), strided<double>(&host[0].fz, stride),
-                strided<step_regime>(&host[0].regime, stride)});
+                strided<step_regime>(&host[0].regime, stride)},
+               ahead);
     for (std::size_t c = 0; c < n; ++c) {
       const step_result r = engine.step(alone[c], paths[c][t].zeta, paths[c][t].xi);
       const bool same = same_state(host[c].state, alone[c]) && host[c].fx == alone[c].tangential_force &&
@@ -84,6 +86,20 @@ TEST_CASE("Batch equals single steps", "[history][batch]") {
   CHECK(batch_mismatches<fixed_state<4>>(dem, paths) == 0);
   CHECK(batch_mismatches<fixed_state<16>>(exact, paths) == 0);
   CHECK(batch_mismatches<dynamic_state>(exact, paths) == 0);
+}
+
+TEST_CASE("Batch prefetch distances", "[history][batch]") {
+  // The distances change what is requested from memory, never a result: no prefetch (0, 0),
+  // one stage only, distances of 1 (the next contact), equal to and beyond the batch (40).
+  const hertz_law law(1.0, 1.0);
+  const auto paths = contact_paths(40, 200, 0.3, 1.5);
+  const tangential_law engine(law, 0.3, 1.5, {.merge_tolerance = 0, .track_dissipation = false});
+  for (const batch_prefetch ahead : {batch_prefetch::none(), batch_prefetch{16, 0}, batch_prefetch{0, 8},
+                                     batch_prefetch{1, 1}, batch_prefetch{40, 39}, batch_prefetch{64, 64}}) {
+    INFO("state_distance " << ahead.state_distance << ", band_distance " << ahead.band_distance);
+    CHECK(batch_mismatches<fixed_state<16>>(engine, paths, ahead) == 0);
+    CHECK(batch_mismatches<dynamic_state>(engine, paths, ahead) == 0);
+  }
 }
 
 TEST_CASE("Batch coincidences", "[history][batch]") {
