@@ -38,6 +38,9 @@ struct path_scale {
 
 /// Every path is a closed lap: its last point leads back to its first by an ordinary step,
 /// so a benchmark can run it round and round (contacts start at different offsets).
+/// The benchmark's impacts have noise 0.01 (in fκζp per step); tests/engine's merge study varies it.
+inline constexpr double impact_noise = 0.01;
+
 namespace detail {
 
 inline std::vector<sample> walk(std::size_t length, path_scale s, std::mt19937_64& rng) {
@@ -52,12 +55,12 @@ inline std::vector<sample> walk(std::size_t length, path_scale s, std::mt19937_6
   return out;
 }
 
-inline std::vector<sample> impact(std::size_t length, path_scale s, std::mt19937_64& rng) {
+inline std::vector<sample> impact(std::size_t length, path_scale s, std::mt19937_64& rng, double noise_level) {
   // Each impact: ζ = ζp sin(πt/T) (separated at t = 0), ξ = ξb + fκζp (r1 sin 2πt/T + r2 t/T) + noise:
   // oblique impacts from sticking to sliding, with reversals while the contact grows and shrinks.
   const std::size_t period = std::min<std::size_t>(128, length / 2);
   std::uniform_real_distribution<double> peak(0.5, 1.5), ratio(-1.2, 1.2);
-  std::normal_distribution<double> noise(0.0, 0.01);
+  std::normal_distribution<double> noise(0.0, 1.0);
   std::vector<sample> out(length);
   double base = 0, zp = 0, r1 = 0, r2 = 0;
   for (std::size_t i = 0; i < length; ++i) {
@@ -68,7 +71,7 @@ inline std::vector<sample> impact(std::size_t length, path_scale s, std::mt19937
     }
     const double phase = static_cast<double>(t) / static_cast<double>(period);
     const double zeta = s.zeta0 * zp * std::sin(std::numbers::pi * phase);
-    const double xi = base + s.slip0 * zp * (r1 * std::sin(2 * std::numbers::pi * phase) + r2 * phase + noise(rng));
+    const double xi = base + s.slip0 * zp * (r1 * std::sin(2 * std::numbers::pi * phase) + r2 * phase + noise_level * noise(rng));
     out[i] = {t == 0 ? 0.0 : zeta, xi};
   }
   return out;
@@ -102,13 +105,14 @@ struct path_set {
   double max_zeta;
 };
 
-inline path_set make_paths(path_kind kind, std::size_t length, std::size_t variants, path_scale s) {
+inline path_set make_paths(path_kind kind, std::size_t length, std::size_t variants, path_scale s,
+                           double noise_level = impact_noise) {
   path_set set{kind, length, {}, 0.0};
   for (std::size_t v = 0; v < variants; ++v) {
     std::mt19937_64 rng(0x5eed0000ULL + 1000 * static_cast<std::uint64_t>(kind) + v);
     switch (kind) {
       case path_kind::walk: set.variants.push_back(detail::walk(length, s, rng)); break;
-      case path_kind::impact: set.variants.push_back(detail::impact(length, s, rng)); break;
+      case path_kind::impact: set.variants.push_back(detail::impact(length, s, rng, noise_level)); break;
       case path_kind::fretting: set.variants.push_back(detail::fretting(length, s, rng, false)); break;
       case path_kind::decaying_fretting: set.variants.push_back(detail::fretting(length, s, rng, true)); break;
     }

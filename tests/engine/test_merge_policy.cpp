@@ -30,12 +30,12 @@ struct merge_errors {
 /// its --quick path sets (8 laps of 2048 steps per kind, each lap from a fresh contact), as
 /// bench/fixture.hpp measures them: fixed_state<N> against dynamic storage (exact) on the same lap.
 template <std::size_t N>
-merge_errors errors_on(bench::path_kind kind, merge_rule rule) {
+merge_errors errors_on(bench::path_kind kind, merge_rule rule, double impact_noise = bench::impact_noise) {
   const auto pair = contact_pair::equal(material(210e9, 0.3));
   const hertz_law law(pair.effective_modulus(), 0.01);
   const double f = 0.3, kappa = pair.compliance_ratio(), zeta0 = 1e-6;
   const tangential_law engine(law, f, kappa, {.merge_tolerance = 0, .track_dissipation = false, .full_stack_merge = rule});
-  const bench::path_set paths = bench::make_paths(kind, 2048, 8, {zeta0, f * kappa * zeta0});
+  const bench::path_set paths = bench::make_paths(kind, 2048, 8, {zeta0, f * kappa * zeta0}, impact_noise);
   merge_errors e;
   for (const auto& lap : paths.variants) {
     fixed_state<N> fixed;
@@ -68,6 +68,24 @@ void print_row(bench::path_kind kind) {
 }
 
 }  // namespace
+
+TEST_CASE("merge errors against impact noise", "[.merge_noise]") {
+  // Prints capacity 16 and 32 on the bench's impact paths with the noise of ξ per step scaled
+  // from 0 (smooth impacts) to the bench's 0.01 fκζp: how much of the capacity-16 error is
+  // the loading bands' random weights (docs/performance.md, "Merge rules").
+  std::printf("| impact noise | capacity | error / (f F_z), least_bound | force_relative | vs peak, least_bound | "
+              "force_relative | steps beyond bound |\n| ---: | ---: | ---: | ---: | ---: | ---: | ---: |\n");
+  for (const double noise : {0.0, 0.001, 0.003, bench::impact_noise}) {
+    const auto row = [noise](std::size_t n, const merge_errors& a, const merge_errors& b) {
+      std::printf("| %g | %zu | %.3g | %.3g | %.3g | %.3g | %ld |\n", noise, n, a.vs_current, b.vs_current, a.vs_peak,
+                  b.vs_peak, a.beyond_bound + b.beyond_bound);
+    };
+    row(16, errors_on<16>(bench::path_kind::impact, merge_rule::least_bound, noise),
+        errors_on<16>(bench::path_kind::impact, merge_rule::force_relative, noise));
+    row(32, errors_on<32>(bench::path_kind::impact, merge_rule::least_bound, noise),
+        errors_on<32>(bench::path_kind::impact, merge_rule::force_relative, noise));
+  }
+}
 
 TEST_CASE("merge errors on the bench paths", "[.merge_errors]") {
   // Prints, per path kind and capacity 4, 8, 16, for merge_rule::least_bound and force_relative:
