@@ -335,6 +335,15 @@ struct options {
   std::exit(2);
 }
 
+/// "STATE,BAND": two distances in contacts, each digits only (0 turns that stage off).
+elfric::batch_prefetch parse_prefetch(const std::string& v) {
+  const std::size_t comma = v.find(',');
+  const auto digits = [](const std::string& t) { return !t.empty() && t.size() <= 9 && t.find_first_not_of("0123456789") == std::string::npos; };
+  if (comma == std::string::npos || !digits(v.substr(0, comma)) || !digits(v.substr(comma + 1)))
+    usage_error(fmt::format("--prefetch = {}, but must be STATE,BAND: two integers >= 0 (0 turns a stage off)", v));
+  return {std::stoul(v.substr(0, comma)), std::stoul(v.substr(comma + 1))};
+}
+
 options parse(int argc, char** argv) {
   options o;
   o.passthrough.push_back(argv[0]);
@@ -357,18 +366,8 @@ options parse(int argc, char** argv) {
       } catch (const std::exception&) {
         usage_error(fmt::format("--profile-steps = {}, but must be a positive integer", v));
       }
-    } else if (a == "--prefetch") {
-      const std::string v = value("STATE,BAND: distances in contacts, 0 = off");
-      std::size_t used = 0, comma = v.find(',');
-      try {
-        o.prefetch.state_distance = std::stoul(v.substr(0, comma), &used);
-        if (comma == std::string::npos || used != comma || v[0] == '-' || v[comma + 1] == '-') throw std::invalid_argument(v);
-        o.prefetch.band_distance = std::stoul(v.substr(comma + 1), &used);
-        if (used != v.size() - comma - 1) throw std::invalid_argument(v);
-      } catch (const std::exception&) {
-        usage_error(fmt::format("--prefetch = {}, but must be STATE,BAND: two integers >= 0 (0 turns a stage off)", v));
-      }
-    } else if (a.rfind("--benchmark_", 0) == 0) o.passthrough.push_back(argv[i]);
+    } else if (a == "--prefetch") o.prefetch = parse_prefetch(value("STATE,BAND: distances in contacts, 0 = off"));
+    else if (a.rfind("--benchmark_", 0) == 0) o.passthrough.push_back(argv[i]);
     else if (a == "--help" || a == "-h") {
       std::puts("elfric-bench [--quick | --smoke] [--json FILE] [--tsv FILE] [--markdown FILE]\n"
                 "             [--profile NAME [--profile-steps N]] [--prefetch STATE,BAND] [--benchmark_* flags]\n"
