@@ -131,7 +131,17 @@ template <NormalLaw Law, class S>
   // The merge error of the bands popped: kept in the new top band, except where the slip
   // exceeds the bound at their bottom by more than any spring's error (then exact again).
   double carried_error = 0;
-  for (bool top_band = true; !bands.empty(); top_band = false) {
+  bool top_band = true;
+  if (bands.back().weight == s * p.f) {  // a slip that continues: the top band is on the cone already,
+    band& t = bands.back();              // has no room, and the walk passes it (as the loop would)
+    if (remaining < st.slip_error) carried_error += t.merge_error;
+    above = st.top_width;
+    above_span = st.top_span;
+    upper = t.level;
+    bands.pop_back();
+    top_band = false;
+  }
+  for (; !bands.empty(); top_band = false) {
     band& t = bands.back();
     const double room = p.kappa * (p.f - s * t.weight);
     const double extent = top_band ? st.top_width : upper - t.level;
