@@ -172,12 +172,19 @@ template <NormalLaw Law, class S>
   return remaining;
 }
 
-/// A segment from apart (ζ0 < 0) into contact: only its part beyond ζ = 0 moves the
-/// contact, so the result does not depend on a vertex inserted where it crosses ζ = 0.
+/// The share of a segment from ζ0 to ζ1 that is in contact, where it crosses ζ = 0: from apart
+/// (ζ0 < 0, no memory) into contact, its part beyond ζ = 0; from contact into separation
+/// (ζ1 < 0), its part until ζ = 0. Only that part moves the contact, so the result (the new
+/// band, the dissipation of the springs leaving) does not depend on a vertex inserted where the
+/// segment crosses ζ = 0. 1 for a segment that does not cross.
+inline double in_contact_share(bool in_contact, double zeta0, double zeta1) noexcept {
+  if (in_contact) return zeta1 < 0 ? zeta0 / (zeta0 - zeta1) : 1.0;
+  return zeta0 < 0 && zeta1 > 0 ? zeta1 / (zeta1 - zeta0) : 1.0;
+}
 template <class S>
 double in_contact_part(const contact_state<S>& st, double zeta1, double dxi) noexcept {
-  if (!st.bands.empty() || !(st.lambda < 0) || !(zeta1 > 0)) return dxi;
-  return dxi * (zeta1 / (zeta1 - st.lambda));
+  const double share = in_contact_share(!st.bands.empty(), st.lambda, zeta1);
+  return share == 1.0 ? dxi : dxi * share;
 }
 
 // The rare outcomes of a step, out of line: the common step's code stays compact.

@@ -310,8 +310,8 @@ class vector_tangential_law {
 
   template <class S>
   static vec2 in_contact_part(const vector_contact_state<S>& st, double zeta1, vec2 dxi) noexcept {
-    if (!st.bands.empty() || !(st.lambda < 0) || !(zeta1 > 0)) return dxi;
-    const double share = zeta1 / (zeta1 - st.lambda);
+    const double share = detail::in_contact_share(!st.bands.empty(), st.lambda, zeta1);
+    if (share == 1.0) return dxi;
     return {dxi.x * share, dxi.y * share};
   }
 

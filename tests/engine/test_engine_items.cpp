@@ -160,3 +160,35 @@ TEST_CASE("force control from far apart", "[engine][items]") {
   engine.step_force(st, 1e-300, 0.0);  // no tangential force: Δξ = 0, accepted
   CHECK(std::isfinite(st.xi));
 }
+
+TEST_CASE("separation independent of the cut", "[engine][items]") {
+  // A segment from contact to apart (ζ1 < 0) moves the contact only until ζ = 0: its
+  // dissipation must equal that of the same segment with a vertex where it crosses ζ = 0.
+  // Before, the springs leaving saw the whole Δξ over the in-contact part (a spurious slip).
+  const tangential_law engine(law, f, kappa, {.merge_tolerance = 0, .track_dissipation = true});
+  for (double xi1 : {0.3, 0.05, -0.2, 0.1}) {
+    dynamic_state straight, cut;
+    for (auto* st : {&straight, &cut}) {
+      engine.step(*st, 0.5, 0.1);
+      engine.step(*st, 0.7, 0.02);
+    }
+    engine.step(straight, -0.2, xi1);
+    engine.step(cut, 0.0, 0.02 + (xi1 - 0.02) * (0.7 / 0.9));
+    engine.step(cut, -0.2, xi1);
+    INFO("xi1 = " << xi1);
+    CHECK_THAT(straight.dissipation, WithinRel(cut.dissipation, 1e-12));
+    CHECK(straight.tangential_force == 0);
+  }
+}
+
+TEST_CASE("no-slip retrace into separation", "[engine][items]") {
+  // A rise from apart with |dξ| < fκ dζ sticks everywhere (Walton); retracing it back to the
+  // same point apart, every spring leaves with zero elongation: no work is dissipated. (Found
+  // by the node bed's tests: it was 1.35e-5 here, against 3e-19 for a 20000-spring bed.)
+  const tangential_law engine(hertz_law(1.0, 1.0), 0.3, 1.2, {.merge_tolerance = 0, .track_dissipation = true});
+  dynamic_state st;
+  engine.step(st, -0.0651, -0.2809);
+  engine.step(st, 0.7958, -0.3690);
+  engine.step(st, -0.0651, -0.2809);
+  CHECK(std::abs(st.dissipation) <= 1e-15);
+}

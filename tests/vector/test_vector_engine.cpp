@@ -165,6 +165,25 @@ TEST_CASE("Vector engine: rotated collinear") {
   CHECK(worst_diss <= 1e-13);
 }
 
+TEST_CASE("Vector engine: separation independent of the cut") {
+  // A segment from contact to apart (ζ1 < 0) moves the contact only until ζ = 0: the same
+  // dissipation as with a vertex where it crosses ζ = 0, in a direction off the axes.
+  const hertz_law law(1.0, 1.0);
+  const vector_tangential_law vector(law, f, kappa, true);
+  for (const vec2 xi1 : {vec2{0.3, -0.1}, vec2{0.02, 0.04}, vec2{-0.2, 0.25}}) {
+    dynamic_vector_state straight, cut;
+    for (auto* st : {&straight, &cut}) {
+      vector.step(*st, 0.5, vec2{0.1, 0.05});
+      vector.step(*st, 0.7, vec2{0.02, -0.03});
+    }
+    vector.step(straight, -0.2, xi1);
+    vector.step(cut, 0.0, vec2{0.02, -0.03} + (0.7 / 0.9) * (xi1 - vec2{0.02, -0.03}));
+    vector.step(cut, -0.2, xi1);
+    INFO("xi1 = " << xi1.x << ", " << xi1.y);
+    CHECK(std::abs(straight.dissipation - cut.dissipation) <= 1e-12 * cut.dissipation);
+  }
+}
+
 TEST_CASE("Vector engine: Walton no slip") {
   // Walton's regime (every segment |Δξ| <= fκΔζ, ζ rising): nothing slips, and the engine
   // gives the closed form F = Σ_k Δξ_k [F_z(ζ_k+1) − F_z(ζ_k)]/(κΔζ_k) of ∫ k_t dξ along the
