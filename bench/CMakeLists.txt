@@ -11,6 +11,10 @@ if(ELFRIC_BUILD_TESTS)
            COMMAND ${CMAKE_COMMAND} -DBENCH=$<TARGET_FILE:elfric_bench> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/smoke.json
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/check_smoke.cmake)
   set_tests_properties(elfric_bench_smoke PROPERTIES TIMEOUT 60 LABELS bench)
+  # The --profile targets (callgrind's loop), scalar and vector: each runs, an unknown name is refused.
+  add_test(NAME bench.profile COMMAND ${CMAKE_COMMAND} -DBENCH=$<TARGET_FILE:elfric_bench>
+                                      -P ${CMAKE_CURRENT_SOURCE_DIR}/check_profile.cmake)
+  set_tests_properties(bench.profile PROPERTIES TIMEOUT 120 LABELS bench)
 endif()
 
 # The C API's overhead against the C++ step (issue 13): docs/c_api.md quotes its ratios.

@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstddef>
+#include <functional>
 #include <memory>
 #include <vector>
 
@@ -96,6 +97,17 @@ class contact_array {
   std::size_t time_ = 0;
   bool warm_ = false;
 };
+
+/// A `--profile NAME` job (elfric-bench, docs/performance.md): the array warms up for a whole
+/// lap, then contact_array::profile runs `steps` time steps, the only code callgrind's
+/// --toggle-collect='*contact_array*profile*' counts.
+template <class Array>
+std::function<void(std::size_t)> profile_job(std::shared_ptr<Array> array) {
+  return [array](std::size_t steps) {
+    array->warm_up(std::chrono::hours(1));  // the whole lap
+    benchmark::DoNotOptimize(array->profile(steps));
+  };
+}
 
 /// Scaling with path length: one iteration runs every contact through one whole lap from a
 /// fresh contact (the separation step at the start clears the memory but keeps vector capacity).

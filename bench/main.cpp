@@ -111,10 +111,7 @@ class suite {
   /// A contact array as a Google Benchmark and as a --profile target.
   template <class Array>
   void register_array(const std::string& bench_name, std::shared_ptr<Array> array) {
-    profiles_[bench_name] = [array](std::size_t steps) {
-      array->warm_up(std::chrono::hours(1));  // the whole lap
-      benchmark::DoNotOptimize(array->profile(steps));
-    };
+    profiles_[bench_name] = profile_job(array);
     benchmark::RegisterBenchmark(bench_name.c_str(), [array](benchmark::State& st) { array->run(st); })
         ->MinTime(cfg_.min_time)
         ->Unit(benchmark::kNanosecond);
@@ -303,7 +300,7 @@ options parse(int argc, char** argv) {
     else if (a == "--json") o.json = value("output file");
     else if (a == "--tsv") o.tsv = value("output file");
     else if (a == "--markdown") o.markdown = value("output file");
-    else if (a == "--profile") o.profile = value("benchmark name, e.g. exact/impact");
+    else if (a == "--profile") o.profile = value("benchmark name, e.g. exact/impact or vector/vector-dynamic/orbit");
     else if (a == "--profile-steps") {
       const std::string v = value("time steps");
       try {
@@ -339,12 +336,13 @@ int main(int argc, char** argv) {
     suite b(cfg, s);
     register_methods(b, s);
     register_length_scaling(b, s);
-    if (!opt.profile.empty()) {  // one scalar benchmark under valgrind: nothing else is set up
-      if (!b.profile(opt.profile, opt.profile_steps)) usage_error(fmt::format("--profile = {}: no such benchmark", opt.profile));
-      return 0;
-    }
     vector_section vec(cfg.length, cfg.variants, cfg.contacts, cfg.state_budget, cfg.min_time, s.law, s.f, s.kappa,
                        s.scale());
+    if (!opt.profile.empty()) {  // one benchmark (scalar or vector/...) under valgrind: nothing else runs
+      if (!b.profile(opt.profile, opt.profile_steps) && !vec.profile(opt.profile, opt.profile_steps))
+        usage_error(fmt::format("--profile = {}: no such benchmark", opt.profile));
+      return 0;
+    }
     const double load_before = load_average();
     b.run_accuracy();
     int bargc = static_cast<int>(opt.passthrough.size());

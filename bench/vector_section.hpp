@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <functional>
 #include <map>
 #include <memory>
 #include <string>
@@ -104,6 +105,13 @@ class vector_section {
         results_.table[t->second.method][t->second.kind].ns = 1e9 * seconds / t->second.contacts;
   }
   [[nodiscard]] const vector_results& results() const noexcept { return results_; }
+  /// Runs `vector/<method>/<path>` for callgrind (fixture.hpp's profile_job); false if no such benchmark.
+  bool profile(const std::string& bench_name, std::size_t steps) const {
+    const auto it = profiles_.find(bench_name);
+    if (it == profiles_.end()) return false;
+    it->second(steps);
+    return true;
+  }
 
  private:
   struct target {
@@ -123,6 +131,7 @@ class vector_section {
       auto array = std::make_shared<contact_array<Method, vector_sample>>(method, ps, contacts);
       const std::string bench_name = "vector/" + method_name + "/" + kind;
       target_[bench_name] = {method_name, kind, static_cast<double>(contacts)};
+      profiles_[bench_name] = profile_job(array);
       benchmark::RegisterBenchmark(bench_name.c_str(), [array](benchmark::State& st) { array->run(st); })
           ->MinTime(min_time_)
           ->Unit(benchmark::kNanosecond);
@@ -133,6 +142,7 @@ class vector_section {
   double min_time_;
   std::vector<vector_path_set> paths_;
   std::map<std::string, target> target_;
+  std::map<std::string, std::function<void(std::size_t)>> profiles_;
   vector_results results_;
 };
 
