@@ -23,6 +23,7 @@
 #include <cmath>
 #include <cstddef>
 #include <limits>
+#include <string_view>
 #include <utility>
 
 #include <fmt/format.h>
@@ -69,11 +70,11 @@ class vector_tangential_law {
   vector_step_result step(vector_contact_state<S>& st, double zeta1, vec2 xi1) const
     requires(Law::has_finite_approach)
   {
-    if (!std::isfinite(zeta1)) throw invalid_parameter("displacement control", "zeta", zeta1, "finite");
+    if (!std::isfinite(zeta1)) refuse("displacement control", "zeta", zeta1, "finite");
     if (!std::isfinite(xi1.x) || !std::isfinite(xi1.x - st.xi.x))
-      throw invalid_parameter("displacement control", "xi_x", xi1.x, "finite, and finitely far from the current xi");
+      refuse("displacement control", "xi_x", xi1.x, "finite, and finitely far from the current xi");
     if (!std::isfinite(xi1.y) || !std::isfinite(xi1.y - st.xi.y))
-      throw invalid_parameter("displacement control", "xi_y", xi1.y, "finite, and finitely far from the current xi");
+      refuse("displacement control", "xi_y", xi1.y, "finite, and finitely far from the current xi");
     return advance(st, zeta1, xi1, in_contact_part(st, zeta1, xi1 - st.xi));
   }
   /// Force control to (F_z1, F1): ζ1 = approach(F_z1), then the ξ1 at which the straight
@@ -120,7 +121,7 @@ class vector_tangential_law {
     const double f = scalar_.parameters().f, kappa = scalar_.parameters().kappa;
     // P = R + κ ∫_{upper}^{λ} w_old = e (fκ·above + remaining) + e⊥ perp, e = R/|R|: in the
     // collinear case perp stays 0 and `remaining` is the scalar engine's.
-    const double n = norm(rest);
+    const double n = fast_norm(rest);
     const vec2 e{rest.x / n, rest.y / n}, e_perp{-e.y, e.x};
     double remaining = n, perp = 0, above_span = 0;
     const double tol = detail::walk_rounding * n;
@@ -145,12 +146,12 @@ class vector_tangential_law {
         const double r0 = f * kappa * above, rate = f * kappa;
         // g(x) = fκ(above + x) − |P + κw x| does not decrease with depth x (|w| <= f): the
         // front is the first x with g = 0, inside this band when g(extent) > 0
-        if (r0 + rate * extent - norm(p + extent * slope) > tol) {
+        if (r0 + rate * extent - fast_norm(p + extent * slope) > tol) {
           const double depth = std::min(root(p, slope, r0, rate, extent), extent);
           if (!(depth > 0) && above == 0) return {front::nothing, 0, 0, 0, 0, 0, 0, e, 0};
           if (depth < extent) {
             const vec2 l = p + depth * slope;
-            const double ln = norm(l);
+            const double ln = fast_norm(l);
             return {front::inside, j, upper, depth, span, above, above_span, ln > 0 ? (1 / ln) * l : e, 0};
           }
         }
@@ -163,14 +164,14 @@ class vector_tangential_law {
     }
     if (perp == 0) return {front::whole, 0, 0, 0, 0, above, above_span, e, remaining};
     const vec2 p = (f * kappa * above + remaining) * e + perp * e_perp;
-    const double pn = norm(p);
+    const double pn = fast_norm(p);
     return {front::whole, 0, 0, 0, 0, above, above_span, (1 / pn) * p, std::max(0.0, pn - f * kappa * above)};
   }
 
   /// The smallest x in [0, extent] with |p + slope·x| = r0 + rate·x, |slope| <= rate, |p| >= r0
   /// (but for rounding): the root of a quadratic, scaled to O(1) and in the stable form.
   static double root(vec2 p, vec2 slope, double r0, double rate, double extent) noexcept {
-    const double pn = norm(p), sn = norm(slope) * extent, rt = rate * extent;
+    const double pn = fast_norm(p), sn = fast_norm(slope) * extent, rt = rate * extent;
     const double unit = std::max(pn, r0 + rt);
     const vec2 ps = (1 / unit) * p, ss = (extent / unit) * slope;
     const double a = r0 / unit, b = rt / unit, psn = pn / unit, ssn = sn / unit;
@@ -216,6 +217,8 @@ class vector_tangential_law {
   }
   template <class S>
   vec2 cut(vector_contact_state<S>& st, double lambda1) const noexcept {
+    // a pure tangential step cuts nothing (plan_cut's first case, without its call: most steps of a host)
+    if (lambda1 == st.lambda && st.bands.back().level < lambda1) return {};
     const cut_plan c = plan_cut(st, lambda1);
     while (st.bands.size() > c.count) st.bands.pop_back();
     st.top_width = c.extent;
@@ -232,7 +235,7 @@ class vector_tangential_law {
     if (!st.bands.empty() && lambda1 > 0) {
       const double lambda0 = st.lambda;
       if (lambda1 > lambda0) {
-        const double width = lambda1 - lambda0, n = norm(dxi), limit = f * kappa * width;
+        const double width = lambda1 - lambda0, n = fast_norm(dxi), limit = f * kappa * width;
         if (n > limit) {
           const vec2 e{dxi.x / n, dxi.y / n};
           d = locate(st.bands, st.bands.size(), lambda0, st.top_width, st.top_span, width, dxi - limit * e).direction;
@@ -243,7 +246,7 @@ class vector_tangential_law {
         if (rest.x != 0 || rest.y != 0) d = locate(st.bands, c.count, lambda1, c.extent, c.span, 0.0, rest).direction;
       }
     } else if (dxi.x != 0 || dxi.y != 0) {
-      const double n = norm(dxi);
+      const double n = fast_norm(dxi);
       d = {dxi.x / n, dxi.y / n};
     } else if (!st.bands.empty()) {  // apart at fixed ξ: the springs leave sliding back along what they carry
       d = separation_direction(st);
@@ -264,7 +267,7 @@ class vector_tangential_law {
     }
     const vec2 v = carried.x != 0 || carried.y != 0 ? carried : top;
     if (v.x == 0 && v.y == 0) return {1, 0};
-    const double n = norm(v);
+    const double n = fast_norm(v);
     return {v.x / n, v.y / n};
   }
 
@@ -315,6 +318,38 @@ class vector_tangential_law {
     return {dxi.x * share, dxi.y * share};
   }
 
+  // The rare outcomes of a step, out of line (as the scalar engine's): the common step's code
+  // stays compact, with fewer registers spilled around the walk.
+
+  [[noreturn, gnu::noinline, gnu::cold]] static void refuse(std::string_view owner, std::string_view parameter,
+                                                             double value, std::string_view requirement) {
+    throw invalid_parameter(owner, parameter, value, requirement);
+  }
+  /// λ1 <= 0: every spring leaves, the memory is gone.
+  template <class S>
+  [[gnu::noinline]] static vector_step_result separate(vector_contact_state<S>& st, double lambda1, vec2 xi1) noexcept {
+    st.bands.clear();
+    st.top_width = st.top_span = 0;
+    st.lambda = lambda1;
+    st.xi = xi1;
+    st.tangential_force = {};
+    return {step_regime::separated, {}};
+  }
+  /// f = 0 and a slip: nothing sticks; the memory is a zero band.
+  template <class S>
+  [[gnu::noinline]] vector_step_result slide_frictionless(vector_contact_state<S>& st, vec2 rest) const {
+    st.bands.clear();
+    st.bands.push_back({0, {}, 0, {}});
+    st.top_width = st.lambda;
+    st.top_span = scalar_.parameters().law.force(st.lambda);
+    return {step_regime::gross_slip, rest};
+  }
+  /// Only with dissipation tracked (off in the DEM configuration): its own walk, out of line.
+  template <class S>
+  [[gnu::noinline]] void book_dissipation(vector_contact_state<S>& st, double lambda1, vec2 dxi) const {
+    detail::add_dissipation(st, dissipation(st, lambda1, dxi), scalar_.parameters().law.name(), lambda1);
+  }
+
   template <class S>
   vector_step_result advance(vector_contact_state<S>& st, double lambda1, vec2 xi1, vec2 dxi) const {
     const Law& law = scalar_.parameters().law;
@@ -322,27 +357,20 @@ class vector_tangential_law {
     const double lambda0 = st.bands.empty() ? 0.0 : st.lambda;
     const double span_new = lambda1 > lambda0 ? force_drop(law, lambda1, lambda1 - lambda0) : 0.0;
     if (!std::isfinite(span_new) || !std::isfinite(dxi.x) || !std::isfinite(dxi.y))
-      throw invalid_parameter(law.name(), "lambda", lambda1, "a load parameter with a finite force and slip");
-    if (scalar_.parameters().track) detail::add_dissipation(st, dissipation(st, lambda1, dxi), law.name(), lambda1);
-    if (!(lambda1 > 0)) {  // every spring leaves: the memory is gone
-      st.bands.clear();
-      st.top_width = st.top_span = 0;
-      st.lambda = lambda1;
-      st.xi = xi1;
-      st.tangential_force = {};
-      return {step_regime::separated, {}};
-    }
+      refuse(law.name(), "lambda", lambda1, "a load parameter with a finite force and slip");
+    if (scalar_.parameters().track) book_dissipation(st, lambda1, dxi);
+    if (!(lambda1 > 0)) return separate(st, lambda1, xi1);
     vec2 rest;  // the part of Δξ the memory must take up by slip
     if (lambda1 > lambda0) {
       const double width = lambda1 - lambda0;
       const double limit = f * kappa * width;
-      const double n = norm(dxi);
+      const double n = fast_norm(dxi);
       vec2 w;
       if (n <= limit) {
         const double k = kappa * width;
         w = {dxi.x / k, dxi.y / k};
         // the scalar clamp: κ·width rounds where it is subnormal; w/|w| is exactly ±1 on an axis
-        if (const double wn = norm(w); wn > f) w = f * vec2{w.x / wn, w.y / wn};
+        if (const double wn = fast_norm(w); wn > f) w = f * vec2{w.x / wn, w.y / wn};
       } else {
         const vec2 e{dxi.x / n, dxi.y / n};
         w = f * e;
@@ -360,12 +388,8 @@ class vector_tangential_law {
     if (slips && f > 0) {
       const vec2 sliding = overwrite(st, rest);
       result = {sliding.x != 0 || sliding.y != 0 ? step_regime::gross_slip : step_regime::partial_slip, sliding};
-    } else if (slips) {  // f = 0: nothing sticks; the memory is a zero band
-      st.bands.clear();
-      st.bands.push_back({0, {}, 0, {}});
-      st.top_width = st.lambda;
-      st.top_span = law.force(st.lambda);
-      result = {step_regime::gross_slip, rest};
+    } else if (slips) {
+      result = slide_frictionless(st, rest);
     }
     const vector_band& top = st.bands.back();
     st.tangential_force = top.force_below + top.weight * st.top_span;
@@ -391,8 +415,11 @@ class vector_tangential_law {
     push_top(st, st.lambda, weight, width, span_new);
   }
 
+  /// Inlined into its two callers on the hot path (new material, a slip), as the scalar
+  /// push_top: out of line, its call and spills cost as much as its common case.
   template <class S>
-  void push_top(vector_contact_state<S>& st, double level, vec2 weight, double width, double span) const noexcept {
+  [[gnu::always_inline]] void push_top(vector_contact_state<S>& st, double level, vec2 weight, double width,
+                                       double span) const noexcept {
     auto& bands = st.bands;
     if (level <= bands.back().level) {  // the scalar push_top's rule for a top band below its level's ulp
       if (bands.size() == 1) {
@@ -412,7 +439,7 @@ class vector_tangential_law {
 
   /// The top band joins the one below with the span-weighted weight (tangential_law::absorb_unresolved_top).
   template <class S>
-  void absorb_unresolved_top(vector_contact_state<S>& st) const noexcept {
+  [[gnu::noinline, gnu::cold]] void absorb_unresolved_top(vector_contact_state<S>& st) const noexcept {
     auto& bands = st.bands;
     const vector_band top = bands.back();
     bands.pop_back();
@@ -424,7 +451,7 @@ class vector_tangential_law {
   vec2 merged(vec2 w1, double s1, vec2 w2, double s2) const noexcept {
     const double f = scalar_.parameters().f;
     vec2 w{detail::merged_weight(f, w1.x, s1, w2.x, s2), detail::merged_weight(f, w1.y, s1, w2.y, s2)};
-    const double wn = norm(w);
+    const double wn = fast_norm(w);
     if (wn > f) w *= f / wn;  // the mean of two weights in the disc is in it but for rounding
     return w;
   }
@@ -432,10 +459,10 @@ class vector_tangential_law {
   /// A full fixed stack merges the adjacent pair whose bound |Δw|·(harmonic span) is least,
   /// with the span-weighted weight (F unchanged now): the scalar engine's choice and mean.
   template <class S>
-  void merge_cheapest(vector_contact_state<S>& st) const noexcept {
+  [[gnu::noinline]] void merge_cheapest(vector_contact_state<S>& st) const noexcept {  // O(N): the call is cheap beside it
     auto& bands = st.bands;
     const std::size_t best =
-        detail::cheapest_pair(bands, [&](std::size_t i) { return norm(bands[i].weight - bands[i + 1].weight); });
+        detail::cheapest_pair(bands, [&](std::size_t i) { return fast_norm(bands[i].weight - bands[i + 1].weight); });
     vector_band& lo = bands[best];
     const vector_band& hi = bands[best + 1];
     lo.weight = merged(lo.weight, lo.force_span, hi.weight, hi.force_span);
