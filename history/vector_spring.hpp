@@ -130,8 +130,12 @@ inline spring_segment spring_step_in_contact(double h, vec2 u0, double zeta0, do
     const double disc = std::sqrt(std::max(0.0, b * b - a * c));
     const double q = -(b + std::copysign(disc, b));
     double best = 0;
-    for (double t : {a != 0 ? q / a : -c / (2 * b), q != 0 ? c / q : 0.0})
+    for (double t : {a != 0 ? q / a : -c / (2 * b), q != 0 ? c / q : 0.0}) {
+      // A spring that just reaches its disc at the end (a retraced segment) has its root at
+      // span up to rounding, which may put it just beyond: that is the exit, not a root below.
+      if (t > span && t <= span * (1 + 1e-9)) t = span;
       if (t <= span && t > best && std::isfinite(t)) best = t;
+    }
     t_exit = best;
   }
   const vec2 u_exit = u0 + t_exit * dxi;

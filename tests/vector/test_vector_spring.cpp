@@ -62,3 +62,14 @@ TEST_CASE("Vector spring against sub-stepping") {
   CHECK(worst_u < 1e-5);
   CHECK(worst_w < 1e-5);
 }
+
+TEST_CASE("Vector spring: retraced segment") {
+  // A spring that just reaches its disc at the end of a falling segment (the segment retraces
+  // one that loaded it): its exit root is the segment's end up to rounding. A root rounded just
+  // beyond the end was once rejected, and the spring slid the whole segment (work 5.6e-2 here,
+  // found by the node bed's tests against the scalar engine); it sticks, with no work.
+  const spring_segment s = spring_step(0.02825, {0.064199095943010168, 0}, 0.97620812318842776, -0.76318669082313928,
+                                       {0.0023186197084936779, 0}, 0.36);
+  CHECK(s.work == 0);
+  CHECK(s.elongation.x == Approx(0.064199095943010168 + 0.0023186197084936779).epsilon(1e-15));
+}
