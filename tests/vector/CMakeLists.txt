@@ -1,6 +1,6 @@
 # SPDX-License-Identifier: MIT
 add_executable(elfric_vector_tests test_radial_reference.cpp test_vector_spring.cpp test_square_cells.cpp test_vector_bed.cpp
-                                   test_vector_engine.cpp test_vector_frame.cpp)
+                                   test_vector_engine.cpp test_vector_frame.cpp test_node_bed.cpp)
 target_link_libraries(elfric_vector_tests PRIVATE elfric::elfric Catch2::Catch2WithMain)
 target_compile_options(elfric_vector_tests PRIVATE ${ELFRIC_WARNINGS})
 catch_discover_tests(elfric_vector_tests)
