@@ -2,6 +2,7 @@
 // The node bed: the scalar engine along x (closer as M grows), Walton's no-slip regime, Coulomb and D >= 0 on random 2D walks, stick loops, coincidences, refused input.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstring>
@@ -13,6 +14,7 @@
 #include <elfric/history/vector_node_bed.hpp>
 
 #include "../law_samples.hpp"
+#include "named_paths.hpp"
 
 using namespace elfric;
 
@@ -105,24 +107,25 @@ TEST_CASE("Node bed: the scalar engine along x") {
 }
 
 TEST_CASE("Node bed: Walton no slip") {
-  // |Δξ| = 0.8 fκΔζ on a rising ζ along an arc: no spring slides, every step adds one node at
-  // its start level, and with room for all of them F is Walton's closed form
-  // Σ_k Δξ_k [F_z(ζ_k+1) − F_z(ζ_k)]/(κΔζ_k) with no dissipation.
+  // The table's no-slip arc (|Δξ| = 0.8 fκΔζ on a rising ζ, named_paths.hpp): no spring slides,
+  // every step adds one node at its start level, and with room for all of them F is Walton's
+  // closed form Σ_k Δξ_k [F_z(ζ_k+1) − F_z(ζ_k)]/(κΔζ_k) with no dissipation.
   const hertz_law law(1.0, 1.0);
+  const auto paths = test::named_paths();
+  const auto arc = std::find_if(paths.begin(), paths.end(), [](const auto& p) { return p.name.starts_with("no slip"); });
+  REQUIRE(arc != paths.end());
   vector_node_bed<hertz_law, 32> bed(law, f, kappa);
   vec2 exact{}, xi{};
   double zeta = 0;
-  for (int k = 1; k <= 30; ++k) {
-    const double z = k / 30.0, dz = z - zeta;
-    const vec2 dxi = 0.8 * f * kappa * dz * vec2{std::cos(0.3 * k), std::sin(0.3 * k)};
-    xi += dxi;
-    bed.step(z, xi);
-    exact += ((law.force(z) - law.force(zeta)) / (kappa * dz)) * dxi;
-    zeta = z;
-    REQUIRE(norm(bed.tangential_force() - exact) <= 1e-14 * f * law.force(z));
+  for (const auto& v : arc->vertices) {
+    const vec2 dxi = delta * v.xi - xi;
+    bed.step(v.zeta, delta * v.xi);
+    exact += ((law.force(v.zeta) - law.force(zeta)) / (kappa * (v.zeta - zeta))) * dxi;
+    zeta = v.zeta, xi = delta * v.xi;
+    REQUIRE(norm(bed.tangential_force() - exact) <= 1e-14 * f * law.force(zeta));
     check_nodes(bed, 32);
   }
-  CHECK(bed.nodes() == 30);
+  CHECK(bed.nodes() == arc->vertices.size());
   CHECK(bed.dissipation() == 0);
 }
 
