@@ -21,6 +21,8 @@ using namespace elfric;
 namespace {
 constexpr double f = 0.3, kappa = 1.2, delta = f * kappa;  // ζ_max = 1: displacements in fκζ_max
 
+static_assert(sizeof(node_bed_state<16>) == 600 && sizeof(node_bed_state<32>) == 1112);  // as docs/vector.md says
+
 /// (ζ, ξ_x) vertices: random steps (ζ in [0.05, 1]), with every fourth step back to the vertex two
 /// before (a segment retraced exactly) and every seventh a repeat.
 std::vector<std::pair<double, double>> axis_walk(std::uint64_t seed, int steps) {

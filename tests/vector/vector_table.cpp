@@ -2,6 +2,9 @@
 // elfric_vector_table: the named paths of docs/vector.md, each model against the radial reference, as a Markdown table.
 //
 //   elfric_vector_table [rings] [max_increment] [springs]     (defaults 80 0.01 400)
+//   elfric_vector_table timing                                 (the timing line alone)
+//
+// After the table, the cost of one step of the node beds against the band engine (16 fixed bands), on one orbit.
 #include <algorithm>
 #include <cstdlib>
 #include <string>
@@ -9,12 +12,14 @@
 #include <fmt/format.h>
 
 #include <elfric/history/radial_reference.hpp>
+#include <elfric/history/vector_node_bed.hpp>
 #include <elfric/history/vector_spring_bed.hpp>
 #include <elfric/history/vector_tangential_law.hpp>
 #include <elfric/laws/hertz.hpp>
 
 #include "dem_shortcut_3d.hpp"  // bench/
 #include "named_paths.hpp"
+#include "step_timing.hpp"
 
 using namespace elfric;
 
@@ -55,7 +60,23 @@ std::string against(double value, double ref) {
 }
 }  // namespace
 
+/// ns per step of the node beds and of the band engine with 16 fixed bands (dissipation tracked by all), one process.
+void print_timing() {
+  const auto path = test::timing_orbit(zeta0, delta, 400);
+  const auto time = [&](auto make) { return test::ns_per_step(make, path, 5); };
+  const double engine = time([] { return vector_contact<hertz_law, fixed_vector_bands<16>>(law, f, kappa); });
+  const double n16 = time([] { return vector_node_bed<hertz_law, 16>(law, f, kappa); });
+  const double n32 = time([] { return vector_node_bed<hertz_law, 32>(law, f, kappa); });
+  fmt::print("\nOne step on an orbit (ellipses 0.6 × 0.3 δ of 64 steps, ζ ± 5 %, {} steps, least of 5 runs): band engine"
+             " (16 fixed bands) {:.0f} ns, node bed M = 16 {:.0f} ns ({:.1f}×), M = 32 {:.0f} ns ({:.1f}×)\n",
+             path.size(), engine, n16, n16 / engine, n32, n32 / engine);
+}
+
 int main(int argc, char** argv) {
+  if (argc > 1 && std::string(argv[1]) == "timing") {
+    print_timing();
+    return 0;
+  }
   const std::size_t rings = argc > 1 ? std::strtoul(argv[1], nullptr, 10) : 80;
   const double increment = argc > 2 ? std::strtod(argv[2], nullptr) : 0.01;
   const std::size_t springs = argc > 3 ? std::strtoul(argv[3], nullptr, 10) : 400;
@@ -64,7 +85,8 @@ int main(int argc, char** argv) {
              f, kappa, rings, increment, springs);
   fmt::print("| path | reference D / (fF_zδ) | reference max abs F | bed: max abs ΔF | bed: D | shortcut: max abs ΔF |"
              " shortcut: D |"
-             " engine: max abs ΔF | engine: D |\n| --- | --- | --- | --- | --- | --- | --- | --- | --- |\n");
+             " engine: max abs ΔF | engine: D | nodes 16: max abs ΔF | nodes 16: D | nodes 32: max abs ΔF | nodes 32: D |\n"
+             "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n");
   for (const auto& p : test::named_paths()) {
     radial_reference ref(law, f, kappa, zeta0, {rings, increment});
     std::vector<vec2> ref_forces;
@@ -75,8 +97,15 @@ int main(int argc, char** argv) {
     const run d = drive(dem, p, ref_forces, [](const auto& m) { return m.dissipation(); });
     vector_contact fast(law, f, kappa);
     const run e = drive(fast, p, ref_forces, [](const auto& m) { return m.dissipation(); });
-    fmt::print("| {} | {:.4g} | {:.4f} | {:.2e} | {} | {:.2e} | {} | {:.2e} | {} |\n", p.name,
+    vector_node_bed<hertz_law, 16> nodes16(law, f, kappa);
+    const run n16 = drive(nodes16, p, ref_forces, [](const auto& m) { return m.dissipation(); });
+    vector_node_bed<hertz_law, 32> nodes32(law, f, kappa);
+    const run n32 = drive(nodes32, p, ref_forces, [](const auto& m) { return m.dissipation(); });
+    fmt::print("| {} | {:.4g} | {:.4f} | {:.2e} | {} | {:.2e} | {} | {:.2e} | {} | {:.2e} | {} | {:.2e} | {} |\n", p.name,
                r.dissipation / (force_unit * delta), r.max_force, b.force_error, against(b.dissipation, r.dissipation),
-               d.force_error, against(d.dissipation, r.dissipation), e.force_error, against(e.dissipation, r.dissipation));
+               d.force_error, against(d.dissipation, r.dissipation), e.force_error, against(e.dissipation, r.dissipation),
+               n16.force_error, against(n16.dissipation, r.dissipation), n32.force_error,
+               against(n32.dissipation, r.dissipation));
   }
+  print_timing();
 }
