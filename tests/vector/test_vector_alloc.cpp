@@ -8,6 +8,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <elfric/history/vector_node_bed.hpp>
 #include <elfric/history/vector_tangential_law.hpp>
 #include <elfric/laws/hertz.hpp>
 #include <elfric/laws/power_law.hpp>
@@ -62,4 +63,17 @@ TEST_CASE("Vector alloc counter counts") {
   const vector_tangential_law engine(hertz_law(1.0, 1.0), 0.3, 1.5);
   engine.step(fresh, 0.5, {0, 0});
   CHECK(allocations.load() - before > 0);
+}
+
+TEST_CASE("Node bed steps never allocate", "[vector][alloc]") {
+  // vector_node_bed: the state is a fixed array and a step's scratch lists are on the stack.
+  vector_node_bed<hertz_law, 16> bed(hertz_law(1.0, 1.0), 0.3, 1.5);
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> zeta(-0.1, 1.0), d(-0.5, 0.5);
+  std::vector<vertex> path;  // allocated before counting
+  vec2 xi{};
+  for (int k = 0; k < 200; ++k) path.push_back({zeta(rng), xi += 0.45 * vec2{d(rng), d(rng)}});
+  const long before = allocations.load();
+  for (const auto& v : path) bed.step(v.zeta, v.xi);
+  CHECK(allocations.load() - before == 0);
 }
