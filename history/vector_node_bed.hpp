@@ -233,16 +233,18 @@ class vector_node_bed {
     return n;
   }
 
+  /// The least gap between nodes a step makes: the shares K_k of a thinner interval are
+  /// differences of secants that rounding dominates, and a node that close moves F by ~1e-9 f F_z.
+  double spacing(double zeta1) const noexcept { return 1e-9 * std::max(s_.zeta, zeta1); }
+
   /// base with its slip fronts inserted (in the intervals below min(ζ0, ζ1)); the new count.
   std::size_t refine(const work_list& base, std::size_t n, work_list& list, double zeta1, vec2 dxi) const {
-    // A front within 1e-9 ζ of a node is left out: the shares K_k of so thin an interval are
-    // differences of secants that rounding dominates, and the front moves F by about 1e-9 f F_z.
-    const double stays = std::min(s_.zeta, zeta1), spacing = 1e-9 * std::max(s_.zeta, zeta1);
+    const double stays = std::min(s_.zeta, zeta1);
     std::size_t out = 0;
     for (std::size_t k = 0; k < n; ++k) {
       list[out++] = base[k];
       if (k + 1 == n || base[k + 1].level > stays) continue;
-      const detail::front_levels fr = detail::slip_fronts(base[k], base[k + 1], dxi, zeta1, f_ * kappa_, spacing);
+      const detail::front_levels fr = detail::slip_fronts(base[k], base[k + 1], dxi, zeta1, f_ * kappa_, spacing(zeta1));
       for (int i = 0; i < fr.count; ++i) {
         const double h = fr.level[static_cast<std::size_t>(i)];
         list[out++] = {h, law_.force(h), detail::interpolate(base[k], base[k + 1], h)};
@@ -265,21 +267,24 @@ class vector_node_bed {
   /// M more nodes spread evenly in h over the sliding intervals: there the springs' directions
   /// turn with depth, which only nodes can follow, and their work is not linear in h.
   std::size_t subdivide(const work_list& list, std::size_t n, work_list& out, double zeta1, vec2 dxi) const {
-    const auto sliding = [&](std::size_t k) { return k + 1 < n && slides(list[k], list[k + 1], dxi, zeta1); };
+    std::array<bool, work_capacity> sliding;
     double total = 0;
-    for (std::size_t k = 0; k < n; ++k)
-      if (sliding(k)) total += list[k + 1].level - list[k].level;
+    for (std::size_t k = 0; k + 1 < n; ++k)
+      if ((sliding[k] = slides(list[k], list[k + 1], dxi, zeta1))) total += list[k + 1].level - list[k].level;
+    const double share = static_cast<double>(refinement_) / total;
     std::size_t m = 0;
     double covered = 0;
     for (std::size_t k = 0; k < n; ++k) {
       out[m++] = list[k];
-      if (!sliding(k)) continue;
+      if (k + 1 == n || !sliding[k]) continue;
       const double width = list[k + 1].level - list[k].level;
-      const auto before = static_cast<std::size_t>(std::round(static_cast<double>(refinement_) * covered / total));
+      const auto before = static_cast<std::size_t>(std::round(share * covered));
       covered += width;
-      const std::size_t pieces = static_cast<std::size_t>(std::round(static_cast<double>(refinement_) * covered / total)) - before + 1;
-      for (std::size_t i = 1; i < pieces; ++i) {
-        const double h = list[k].level + width * static_cast<double>(i) / static_cast<double>(pieces);
+      // the interval's part of `refinement`, by cumulative rounding so that the parts add up to it
+      const auto pieces = static_cast<double>(static_cast<std::size_t>(std::round(share * covered)) - before + 1);
+      if (width / pieces < spacing(zeta1)) continue;  // as thin as a front left out (refine)
+      for (double i = 1; i < pieces; ++i) {
+        const double h = list[k].level + width * i / pieces;
         out[m++] = {h, law_.force(h), detail::interpolate(list[k], list[k + 1], h)};
       }
     }

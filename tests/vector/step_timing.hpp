@@ -2,7 +2,8 @@
 // The CPU cost of one step of a two-component model on an orbit, for the table tool: ratios in one process.
 #pragma once
 #include <algorithm>
-#include <chrono>
+#include <array>
+#include <ctime>
 #include <cmath>
 #include <numbers>
 #include <vector>
@@ -22,22 +23,31 @@ inline std::vector<std::pair<double, vec2>> timing_orbit(double zeta0, double sl
   return out;
 }
 
-/// Wall-clock ns per step of a fresh model from make() over the path, the least of `repeats` runs
-/// (the least is the run the shared machine disturbed least).
+/// CPU ns per step of one fresh model from make() over the path: CPU time, as elfric-bench, since
+/// the wall clock also counts the time a shared machine runs other processes.
 template <class Make>
-double ns_per_step(Make make, const std::vector<std::pair<double, vec2>>& path, int repeats) {
-  double best = INFINITY;
-  for (int r = 0; r < repeats; ++r) {
-    auto model = make();
-    double sink = 0;
-    const auto start = std::chrono::steady_clock::now();
-    for (const auto& [zeta, xi] : path) {
-      model.step(zeta, xi);
-      sink += model.tangential_force().x;  // F is what a host reads each step
-    }
-    const std::chrono::duration<double, std::nano> took = std::chrono::steady_clock::now() - start;
-    if (!std::isfinite(sink)) return NAN;  // keeps the loop's result alive
-    best = std::min(best, took.count() / static_cast<double>(path.size()));
+double ns_per_step(Make make, const std::vector<std::pair<double, vec2>>& path) {
+  auto model = make();
+  double sink = 0;
+  const std::clock_t start = std::clock();
+  for (const auto& [zeta, xi] : path) {
+    model.step(zeta, xi);
+    sink += model.tangential_force().x;  // F is what a host reads each step
+  }
+  const double took = 1e9 * static_cast<double>(std::clock() - start) / CLOCKS_PER_SEC;
+  return std::isfinite(sink) ? took / static_cast<double>(path.size()) : NAN;  // keeps the loop's result alive
+}
+
+/// The least ns per step of each model over `rounds` rounds, the models taking turns within a
+/// round, so that a busy spell of a shared machine falls on all of them alike.
+template <class... Make>
+std::array<double, sizeof...(Make)> least_ns_per_step(const std::vector<std::pair<double, vec2>>& path, int rounds,
+                                                      Make... make) {
+  std::array<double, sizeof...(Make)> best;
+  best.fill(INFINITY);
+  for (int r = 0; r < rounds; ++r) {
+    std::size_t i = 0;
+    ((best[i] = std::min(best[i], ns_per_step(make, path)), ++i), ...);
   }
   return best;
 }

@@ -62,13 +62,12 @@ std::string against(double value, double ref) {
 
 /// ns per step of the node beds, the band engine with 16 fixed bands and the bed (dissipation tracked by all), one process.
 void print_timing() {
-  const auto path = test::timing_orbit(zeta0, delta, 400);
-  const auto time = [&](auto make) { return test::ns_per_step(make, path, 5); };
-  const double engine = time([] { return vector_contact<hertz_law, fixed_vector_bands<16>>(law, f, kappa); });
-  const double n16 = time([] { return vector_node_bed<hertz_law, 16>(law, f, kappa); });
-  const double n32 = time([] { return vector_node_bed<hertz_law, 32>(law, f, kappa); });
-  const double bed = time([] { return vector_spring_bed(law, f, kappa, 1.05 * zeta0, 400); });
-  fmt::print("\nOne step on an orbit (ellipses 0.6 × 0.3 δ of 64 steps, ζ ± 5 %, {} steps, least of 5 runs): band engine"
+  const auto path = test::timing_orbit(zeta0, delta, 200);
+  const auto [engine, n16, n32, bed] = test::least_ns_per_step(
+      path, 9, [] { return vector_contact<hertz_law, fixed_vector_bands<16>>(law, f, kappa); },
+      [] { return vector_node_bed<hertz_law, 16>(law, f, kappa); }, [] { return vector_node_bed<hertz_law, 32>(law, f, kappa); },
+      [] { return vector_spring_bed(law, f, kappa, 1.05 * zeta0, 400); });
+  fmt::print("\nOne step on an orbit (ellipses 0.6 × 0.3 δ of 64 steps, ζ ± 5 %, {} steps, CPU time, least of 9 rounds): band engine"
              " (16 fixed bands) {:.0f} ns, node bed M = 16 {:.0f} ns ({:.1f}×), M = 32 {:.0f} ns ({:.1f}×),"
              " bed (400 springs) {:.0f} ns ({:.1f}×)\n",
              path.size(), engine, n16, n16 / engine, n32, n32 / engine, bed, bed / engine);
