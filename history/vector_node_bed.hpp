@@ -133,7 +133,8 @@ std::size_t drop_cheapest(std::array<bed_node, N>& list, std::size_t top, std::s
 
 /// The vector spring bed with its springs compressed to at most M nodes (M >= 2), u linear
 /// between them: a model of the two-component problem (docs/vector.md, "The node bed"),
-/// allocated once (the state is trivially copyable), O(M) per step. Laws with a finite approach.
+/// allocated once (the state is trivially copyable); a step moves about M + refinement nodes by
+/// the exact spring segment and drops as many with O(M) work each. Laws with a finite approach.
 template <NormalLaw Law, std::size_t M>
   requires(Law::has_finite_approach && M >= 2)
 class vector_node_bed {
