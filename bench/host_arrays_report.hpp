@@ -29,19 +29,12 @@ struct host_arrays_results {
     std::string o = fmt::format("  \"host_arrays\": {{\"prefetch\": {{\"state_distance\": {}, \"band_distance\": {}}}, "
                                 "\"methods\": [\n",
                                 prefetch.state_distance, prefetch.band_distance);
-    std::size_t n = 0;
-    for (const auto& [m, per] : times) {
-      o += fmt::format("    {{\"method\": \"{}\", \"paths\": {{", m);
-      bool first = true;
-      for (const auto& [kind, t] : per) {
-        o += fmt::format("{}\"{}\": {{\"arrays_ns_per_step\": {}, \"batch_ns_per_step\": {}, \"real_ns_per_step\": {}, "
-                         "\"batch_over_arrays\": {}, \"arrays_over_shortcut\": {}, \"batch_over_shortcut\": {}}}",
-                         first ? "" : ", ", kind, num(t.gathered), num(t.batch), num(real_ns(m, kind)),
-                         num(t.batch / t.gathered), num(t.gathered / shortcut(kind)), num(t.batch / shortcut(kind)));
-        first = false;
-      }
-      o += fmt::format("}}}}{}\n", ++n < times.size() ? "," : "");
-    }
+    o += json_methods_by_path(times, [this](const std::string& m, const std::string& kind, const host_loop_times& t) {
+      return fmt::format("\"arrays_ns_per_step\": {}, \"batch_ns_per_step\": {}, \"real_ns_per_step\": {}, "
+                         "\"batch_over_arrays\": {}, \"arrays_over_shortcut\": {}, \"batch_over_shortcut\": {}",
+                         num(t.gathered), num(t.batch), num(real_ns(m, kind)), num(t.batch / t.gathered),
+                         num(t.gathered / shortcut(kind)), num(t.batch / shortcut(kind)));
+    });
     return o + "  ]},\n";
   }
   [[nodiscard]] std::string markdown() const {

@@ -256,19 +256,10 @@ struct report {
   /// The floor beside the real loop, and both as ratios to the shortcut measured the same way.
   [[nodiscard]] std::string floor_json() const {
     std::string o = fmt::format("  \"floor\": {{\"contacts\": {}, \"lockstep\": true, \"methods\": [\n", floor_contacts);
-    std::size_t n = 0;
-    for (const auto& [m, per] : floor) {
-      o += fmt::format("    {{\"method\": \"{}\", \"paths\": {{", m);
-      bool first = true;
-      for (const auto& [kind, v] : per) {
-        o += fmt::format("{}\"{}\": {{\"ns_per_step\": {}, \"real_ns_per_step\": {}, \"real_over_floor\": {}, "
-                         "\"over_shortcut_floor\": {}}}",
-                         first ? "" : ", ", kind, num(v), num(ns(m, kind)), num(ns(m, kind) / v),
-                         num(v / floor_of("dem-shortcut", kind)));
-        first = false;
-      }
-      o += fmt::format("}}}}{}\n", ++n < floor.size() ? "," : "");
-    }
+    o += json_methods_by_path(floor, [this](const std::string& m, const std::string& kind, double v) {
+      return fmt::format("\"ns_per_step\": {}, \"real_ns_per_step\": {}, \"real_over_floor\": {}, \"over_shortcut_floor\": {}",
+                         num(v), num(ns(m, kind)), num(ns(m, kind) / v), num(v / floor_of("dem-shortcut", kind)));
+    });
     return o + "  ]},\n";
   }
   [[nodiscard]] std::string floor_markdown() const {
