@@ -7,6 +7,7 @@
 #include <cstddef>
 #include <functional>
 #include <memory>
+#include <stdexcept>
 #include <type_traits>
 #include <vector>
 
@@ -49,6 +50,9 @@ class contact_array {
   contact_array(std::shared_ptr<const Method> method, const Paths& paths, std::size_t contacts, bool lockstep = false,
                 host_loop loop = host_loop::per_contact, batch_prefetch ahead = {})
       : method_(std::move(method)), mask_(paths.length - 1), loop_(loop), ahead_(ahead) {
+    if constexpr (!requires { method_->engine(); }) {  // step_batch needs the engine: never a silent no-op
+      if (loop == host_loop::batch) throw std::invalid_argument("contact_array: host_loop::batch needs an engine method");
+    }
     const std::size_t p = lockstep ? 1 : paths.variants.size();
     for (std::size_t c = 0; c < contacts; ++c) {
       lap_.push_back(paths.variants[c % p].data());

@@ -183,8 +183,7 @@ inline double in_contact_share(bool in_contact, double zeta0, double zeta1) noex
 }
 template <class S>
 double in_contact_part(const contact_state<S>& st, double zeta1, double dxi) noexcept {
-  const double share = in_contact_share(!st.bands.empty(), st.lambda, zeta1);
-  return share == 1.0 ? dxi : dxi * share;
+  return dxi * in_contact_share(!st.bands.empty(), st.lambda, zeta1);  // exactly dxi when the share is 1
 }
 
 // The rare outcomes of a step, out of line: the common step's code stays compact.

@@ -313,9 +313,7 @@ class vector_tangential_law {
 
   template <class S>
   static vec2 in_contact_part(const vector_contact_state<S>& st, double zeta1, vec2 dxi) noexcept {
-    const double share = detail::in_contact_share(!st.bands.empty(), st.lambda, zeta1);
-    if (share == 1.0) return dxi;
-    return {dxi.x * share, dxi.y * share};
+    return detail::in_contact_share(!st.bands.empty(), st.lambda, zeta1) * dxi;  // exactly dxi when the share is 1
   }
 
   // The rare outcomes of a step, out of line (as the scalar engine's): the common step's code
