@@ -188,6 +188,12 @@ double in_contact_part(const contact_state<S>& st, double zeta1, double dxi) noe
 
 // The rare outcomes of a step, out of line: the common step's code stays compact.
 
+/// A displacement-control target with a non-finite ζ1, ξ1 or Δξ, named.
+[[noreturn, gnu::noinline, gnu::cold]] inline void refuse_displacement(double zeta1, double xi1) {
+  if (!std::isfinite(zeta1)) throw invalid_parameter("displacement control", "zeta", zeta1, "finite");
+  throw invalid_parameter("displacement control", "xi", xi1, "finite, and finitely far from the current xi");
+}
+
 [[noreturn, gnu::noinline, gnu::cold]] inline void refuse_segment(std::string_view law_name, double lambda1) {
   throw invalid_parameter(law_name, "lambda", lambda1, "a load parameter with a finite force and slip");
 }
@@ -223,7 +229,7 @@ step_result step_segment(const tangential_parameters<Law>& p, contact_state<S>& 
                          double dxi) {
   const double lambda0 = st.bands.empty() ? 0.0 : st.lambda;
   const double span_new = lambda1 > lambda0 ? force_drop(p.law, lambda1, lambda1 - lambda0) : 0.0;
-  if (!std::isfinite(span_new) || !std::isfinite(dxi)) refuse_segment(p.law.name(), lambda1);
+  if (!all_finite(span_new, dxi)) refuse_segment(p.law.name(), lambda1);
   if (p.track) add_dissipation(st, segment_dissipation(p, st, lambda1, dxi), p.law.name(), lambda1);
   if (!(lambda1 > 0)) return separate(st, lambda1, xi1);
   if (p.force_relative && st.bands.full()) make_room(p, st);  // before the step (force control: before its solve)

@@ -56,9 +56,7 @@ class tangential_law {
   step_result step(contact_state<S>& st, double zeta1, double xi1) const
     requires(Law::has_finite_approach)
   {
-    if (!std::isfinite(zeta1)) throw invalid_parameter("displacement control", "zeta", zeta1, "finite");
-    if (!std::isfinite(xi1) || !std::isfinite(xi1 - st.xi))
-      throw invalid_parameter("displacement control", "xi", xi1, "finite, and finitely far from the current xi");
+    if (!detail::all_finite(zeta1, xi1 - st.xi)) detail::refuse_displacement(zeta1, xi1);  // ξ0 is finite
     return detail::step_segment(p_, st, zeta1, xi1, detail::in_contact_part(st, zeta1, xi1 - st.xi));
   }
   /// Normal step at constant ξ; tangential step at constant ζ.

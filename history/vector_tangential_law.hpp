@@ -70,11 +70,7 @@ class vector_tangential_law {
   vector_step_result step(vector_contact_state<S>& st, double zeta1, vec2 xi1) const
     requires(Law::has_finite_approach)
   {
-    if (!std::isfinite(zeta1)) refuse("displacement control", "zeta", zeta1, "finite");
-    if (!std::isfinite(xi1.x) || !std::isfinite(xi1.x - st.xi.x))
-      refuse("displacement control", "xi_x", xi1.x, "finite, and finitely far from the current xi");
-    if (!std::isfinite(xi1.y) || !std::isfinite(xi1.y - st.xi.y))
-      refuse("displacement control", "xi_y", xi1.y, "finite, and finitely far from the current xi");
+    if (!detail::all_finite(zeta1, xi1.x - st.xi.x, xi1.y - st.xi.y)) refuse_displacement(zeta1, xi1, st.xi);
     return advance(st, zeta1, xi1, in_contact_part(st, zeta1, xi1 - st.xi));
   }
   /// Force control to (F_z1, F1): ζ1 = approach(F_z1), then the ξ1 at which the straight
@@ -334,6 +330,13 @@ class vector_tangential_law {
                                                              double value, std::string_view requirement) {
     throw invalid_parameter(owner, parameter, value, requirement);
   }
+  /// A displacement-control target with a non-finite ζ1, ξ1 or Δξ (ξ0 is finite), named.
+  [[noreturn, gnu::noinline, gnu::cold]] static void refuse_displacement(double zeta1, vec2 xi1, vec2 xi0) {
+    if (!std::isfinite(zeta1)) refuse("displacement control", "zeta", zeta1, "finite");
+    if (!std::isfinite(xi1.x - xi0.x))
+      refuse("displacement control", "xi_x", xi1.x, "finite, and finitely far from the current xi");
+    refuse("displacement control", "xi_y", xi1.y, "finite, and finitely far from the current xi");
+  }
   /// λ1 <= 0: every spring leaves, the memory is gone.
   template <class S>
   [[gnu::noinline]] static vector_step_result separate(vector_contact_state<S>& st, double lambda1, vec2 xi1) noexcept {
@@ -365,7 +368,7 @@ class vector_tangential_law {
     const double f = scalar_.parameters().f, kappa = scalar_.parameters().kappa;
     const double lambda0 = st.bands.empty() ? 0.0 : st.lambda;
     const double span_new = lambda1 > lambda0 ? force_drop(law, lambda1, lambda1 - lambda0) : 0.0;
-    if (!std::isfinite(span_new) || !std::isfinite(dxi.x) || !std::isfinite(dxi.y))
+    if (!detail::all_finite(span_new, dxi.x, dxi.y))
       refuse(law.name(), "lambda", lambda1, "a load parameter with a finite force and slip");
     if (scalar_.parameters().track) book_dissipation(st, lambda1, dxi);
     if (!(lambda1 > 0)) return separate(st, lambda1, xi1);

@@ -33,6 +33,12 @@ class model_error : public std::domain_error {
 };
 
 namespace detail {
+/// Whether every value is finite, in one test: x·0 is ±0 for a finite x and NaN for ±∞ or NaN.
+/// A step tests its inputs together and finds which one is bad only when it refuses.
+template <class... T>
+[[nodiscard]] constexpr bool all_finite(T... values) noexcept {
+  return ((values * 0.0) + ... + 0.0) == 0.0;
+}
 inline double require_positive(std::string_view owner, std::string_view name, double v) {
   if (!(std::isfinite(v) && v > 0)) throw invalid_parameter(owner, name, v, "finite and > 0");
   return v;

@@ -2,6 +2,7 @@
 // Issue 18's engine items (10, 11, 12, 14, 17, 18), each a path that failed before its fix.
 #include <cmath>
 #include <limits>
+#include <string>
 
 #include <catch2/catch.hpp>
 
@@ -137,6 +138,29 @@ TEST_CASE("refused displacement steps", "[engine][items]") {
   CHECK_THROWS_AS(engine.step(st, 1e300, 0.1), invalid_parameter);  // F_z overflows
   CHECK(st.tangential_force == fx);
   CHECK(st.lambda == 0.5);
+  // ζ, ξ and Δξ are tested together (detail::all_finite); the refusal still names the bad one,
+  // and finite extremes (subnormal, -0) pass.
+  const double inf = std::numeric_limits<double>::infinity();
+  const auto refused = [&](dynamic_state& s, double zeta, double xi) -> std::string {
+    try {
+      engine.step(s, zeta, xi);
+    } catch (const invalid_parameter& e) {
+      return e.parameter();
+    }
+    return "accepted";
+  };
+  CHECK(refused(st, -inf, 0.1) == "zeta");
+  CHECK(refused(st, std::nan(""), std::nan("")) == "zeta");
+  CHECK(refused(st, 0.5, -inf) == "xi");
+  CHECK(refused(st, 0.5, std::nan("")) == "xi");
+  CHECK(st.tangential_force == fx);
+  dynamic_state far;
+  CHECK(refused(far, 0.5, 1e308) == "accepted");
+  CHECK(refused(far, 0.5, -1e308) == "xi");  // Δξ overflows
+  CHECK(far.xi == 1e308);
+  dynamic_state tiny;
+  CHECK(refused(tiny, 4.9e-324, -0.0) == "accepted");
+  CHECK(refused(tiny, 0.5, 4.9e-324) == "accepted");
 }
 
 TEST_CASE("subnormal f or kappa refused", "[engine][items]") {

@@ -6,6 +6,7 @@
 #include <cstring>
 #include <limits>
 #include <random>
+#include <string>
 #include <type_traits>
 #include <vector>
 
@@ -312,6 +313,20 @@ TEST_CASE("Vector engine: refused input") {
   CHECK_THROWS_AS(vector.step(st, 0.5, {0, inf}), invalid_parameter);
   CHECK_THROWS_AS(vector.step(st, 0.5, {-1e308, 0}), invalid_parameter);  // Δξ overflows
   CHECK(std::memcmp(&before, &st, sizeof st) == 0);
+  // The inputs are tested together (detail::all_finite); the refusal names the bad one.
+  const auto named = [&](double zeta, vec2 xi) -> std::string {
+    try {
+      vector.step(st, zeta, xi);
+    } catch (const invalid_parameter& e) {
+      return e.parameter();
+    }
+    return "accepted";
+  };
+  CHECK(named(nan, {nan, nan}) == "zeta");
+  CHECK(named(0.5, {-1e308, nan}) == "xi_x");
+  CHECK(named(0.5, {0, -inf}) == "xi_y");
+  CHECK(named(0.5, {0, 1e308}) == "accepted");
+  CHECK(named(0.5, {0, -1e308}) == "xi_y");  // Δξ_y overflows
 }
 
 // ---- force control (history/vector_force_control.hpp) -------------------------------------
