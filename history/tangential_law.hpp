@@ -56,8 +56,9 @@ class tangential_law {
   step_result step(contact_state<S>& st, double zeta1, double xi1) const
     requires(Law::has_finite_approach)
   {
-    if (!detail::all_finite(zeta1, xi1 - st.xi)) detail::refuse_displacement(zeta1, xi1);  // ξ0 is finite
-    return detail::step_segment(p_, st, zeta1, xi1, detail::in_contact_part(st, zeta1, xi1 - st.xi));
+    const double dxi = xi1 - st.xi;
+    if (!detail::all_finite(zeta1, dxi)) detail::refuse_displacement(zeta1, xi1);  // ξ0 is finite
+    return detail::step_segment(p_, st, zeta1, xi1, detail::in_contact_part(st, zeta1, dxi));
   }
   /// Normal step at constant ξ; tangential step at constant ζ.
   template <class S>

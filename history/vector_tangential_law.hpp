@@ -70,8 +70,9 @@ class vector_tangential_law {
   vector_step_result step(vector_contact_state<S>& st, double zeta1, vec2 xi1) const
     requires(Law::has_finite_approach)
   {
-    if (!detail::all_finite(zeta1, xi1.x - st.xi.x, xi1.y - st.xi.y)) refuse_displacement(zeta1, xi1, st.xi);
-    return advance(st, zeta1, xi1, in_contact_part(st, zeta1, xi1 - st.xi));
+    const vec2 dxi = xi1 - st.xi;
+    if (!detail::all_finite(zeta1, dxi.x, dxi.y)) refuse_displacement(zeta1, xi1, dxi);
+    return advance(st, zeta1, xi1, in_contact_part(st, zeta1, dxi));
   }
   /// Force control to (F_z1, F1): ζ1 = approach(F_z1), then the ξ1 at which the straight
   /// segment ends with tangential force F1, in closed form (docs/vector.md, "Force control";
@@ -330,10 +331,10 @@ class vector_tangential_law {
                                                              double value, std::string_view requirement) {
     throw invalid_parameter(owner, parameter, value, requirement);
   }
-  /// A displacement-control target with a non-finite ζ1, ξ1 or Δξ (ξ0 is finite), named.
-  [[noreturn, gnu::noinline, gnu::cold]] static void refuse_displacement(double zeta1, vec2 xi1, vec2 xi0) {
+  /// A displacement-control target with a non-finite ζ1, ξ1 or Δξ = ξ1 − ξ0 (ξ0 is finite), named.
+  [[noreturn, gnu::noinline, gnu::cold]] static void refuse_displacement(double zeta1, vec2 xi1, vec2 dxi) {
     if (!std::isfinite(zeta1)) refuse("displacement control", "zeta", zeta1, "finite");
-    if (!std::isfinite(xi1.x - xi0.x))
+    if (!std::isfinite(dxi.x))
       refuse("displacement control", "xi_x", xi1.x, "finite, and finitely far from the current xi");
     refuse("displacement control", "xi_y", xi1.y, "finite, and finitely far from the current xi");
   }
